@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   cli.set_version_flag("--version", fmt::format("riley {} (commit {})", kVersion, kGitCommit));
   cli.require_subcommand(1);
   cli.footer("Run `riley <command> --help` for the options of a command.\n"
-             "Documentation: docs/user-guide.md, docs/case-reference.md.");
+             "Documentation: docs/user-guide.md, docs/case-reference.md.\n");
 
   app::RunOptions run_options;
   CLI::App* run = cli.add_subcommand("run", "Run a simulation described by a TOML case file");
@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+    // --help and --version exit 0; a usage error is bad input (1).
+    return cli.exit(e) == 0 ? 0 : 1;
   }
 
   try {
