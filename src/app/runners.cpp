@@ -13,6 +13,14 @@
 #include "app/fluid_run.hpp"
 #define RILEY_HAS_FLUID_RUNNER 1
 #endif
+#if __has_include("app/dem_case.hpp")
+#include "app/dem_case.hpp"
+#define RILEY_HAS_DEM_RUNNER 1
+#endif
+#if __has_include("app/coupled_run.hpp")
+#include "app/coupled_run.hpp"
+#define RILEY_HAS_COUPLED_RUNNER 1
+#endif
 
 namespace riley::app {
 
@@ -27,6 +35,13 @@ const std::vector<NamedRunner>& all_runners() {
       {"particles", run_particle_case},
 #ifdef RILEY_HAS_FLUID_RUNNER
       {"fluid", run_fluid_case},
+#endif
+#ifdef RILEY_HAS_DEM_RUNNER
+      {"dem", run_dem_case},
+#endif
+#ifdef RILEY_HAS_COUPLED_RUNNER
+      {"frozen_flow", run_frozen_flow_case},
+      {"coupled", run_coupled_case},
 #endif
   };
   return runners;
