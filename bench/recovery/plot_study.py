@@ -35,9 +35,14 @@ def order(rows, key):
     return math.log(float(a[key]) / float(b[key])) / math.log(float(a["h"]) / float(b["h"]))
 
 
+def levels(rows):
+    """The two finest levels, from which the orders are taken."""
+    return "→".join(r["n"] for r in rows[-2:])
+
+
 def main(directory):
-    table = ["| field | family | method | E2(u·∇u) finest | order u·∇u | E2(Δu) finest | order Δu | Emax(u·∇u) finest | ppr fallbacks |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    table = ["| field | family | method | levels n | E2(u·∇u) finest | order u·∇u | E2(Δu) finest | order Δu | Emax(u·∇u) finest | ppr fallbacks |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for field in ["sines", "ethier"]:
         fig, axes = plt.subplots(3, 2, figsize=(10, 12), sharex=True)
         for row, family in enumerate(FAMILIES):
@@ -67,7 +72,7 @@ def main(directory):
                 if rows:
                     last = rows[-1]
                     table.append(
-                        f"| {field} | {family} | {method} | {float(last['e2_convective']):.3e} | {order(rows, 'e2_convective'):.2f} | "
+                        f"| {field} | {family} | {method} | {levels(rows)} | {float(last['e2_convective']):.3e} | {order(rows, 'e2_convective'):.2f} | "
                         f"{float(last['e2_laplacian']):.3e} | {order(rows, 'e2_laplacian'):.2f} | {float(last['emax_convective']):.3e} | "
                         f"{last['fallbacks'] if method == 'ppr' else '-'} |")
         fig.suptitle(f"Recovery errors, field '{field}' on [0,4]^3 (orders from the two finest meshes)")

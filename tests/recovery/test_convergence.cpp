@@ -64,7 +64,7 @@ TEST(RecoveryConvergence, IrregularMeshesEthier) {
 
 // Thesis: on regular meshes the consistent L² projection superconverges for the sines field
 // ("much better accuracy for the regular meshes ... surpasses PPR and FFC"), but only first order
-// on irregular meshes. Measured 8 → 16: l2 2.87 (regular conformal), 1.07 (irregular 8 → 16).
+// on irregular meshes. Measured: l2 2.87 (regular conformal 8 → 16), 1.12 (irregular 12 → 24).
 TEST(RecoveryConvergence, ConsistentL2SuperconvergesOnRegularMeshes) {
   const auto regular = orders(MeshFamily::regular_conformal, TestField::sines, 8, 16, {Method::l2, Method::ppr});
   EXPECT_GE(regular[0].convective, 2.5);
