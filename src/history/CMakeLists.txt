@@ -10,3 +10,4 @@ riley_add_module(history
     quadrature_clock.cpp
     window_weights.cpp
   DEPENDS riley_core)
+add_subdirectory(kernel_fit)

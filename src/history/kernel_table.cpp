@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "history/kernel_fit/shipped_kernel_tables.hpp"
+
 namespace riley::history {
 namespace {
 
@@ -189,7 +191,11 @@ KernelTable i2t_table(int m) {
 
 }  // namespace
 
-std::vector<std::string> kernel_table_names() { return {"I1", "I2t", "van_hinsberg_2011"}; }
+std::vector<std::string> kernel_table_names() {
+  std::vector<std::string> names{"I1", "I2t", "van_hinsberg_2011"};
+  for (std::string& name : shipped_kernel_table_names()) names.push_back(std::move(name));  // kernel_fit/
+  return names;
+}
 
 KernelTable kernel_table(std::string_view name, int exponentials) {
   if (name == "I1") {
@@ -204,8 +210,9 @@ KernelTable kernel_table(std::string_view name, int exponentials) {
     }
     return make_table(name, kVanHinsberg2011);
   }
+  if (is_shipped_kernel_table(name)) return shipped_kernel_table(name, exponentials);  // kernel_fit/
   throw std::invalid_argument("unknown kernel table \"" + std::string(name) +
-                              "\" (known: I1, I2t, van_hinsberg_2011)");
+                              "\" (known: I1, I2t, van_hinsberg_2011, riley_I1, riley_I2t)");
 }
 
 }  // namespace riley::history

@@ -10,3 +10,7 @@ riley_add_test(test_history_unit
 riley_add_test(test_history_verification
   SOURCES test_sine_convergence.cpp test_periodic_error.cpp
   DEPENDS riley_history riley_reference LABELS verification)
+# `riley kernel-fit` (src/history/kernel_fit): costs, solvers, tiny fits, shipped tables.
+file(GLOB kernel_fit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_kernel_fit*.cpp)
+riley_add_test(test_kernel_fit SOURCES ${kernel_fit_tests}
+  DEPENDS riley_history LABELS unit verification)
