@@ -37,7 +37,9 @@ class StreamReference {
     benchmark::DoNotOptimize(a_.data());
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
-  static double bytes() { return 24.0 * static_cast<double>(kCount); }
+  static double bytes() {
+    return 24.0 * static_cast<double>(kCount);
+  }
 
  private:
   static constexpr std::size_t kCount = 30'000'000;
@@ -64,7 +66,9 @@ double bytes_per_particle_step(const particles::MreIntegrator& m) {
   const history::Settings& h = m.model().history;
   if (h.method != history::Method::none) {
     const double state = static_cast<double>(m.history_bytes_per_particle());
-    const double tail_writes = h.method == history::Method::window_tail ? 24.0 * static_cast<double>(h.kernel.size()) : 0.0;
+    const double tail_writes = h.method == history::Method::window_tail
+                                   ? 24.0 * static_cast<double>(h.kernel.size())
+                                   : 0.0;
     bytes += state + tail_writes + 24.0;  // read all, write the tail and the newest point
   }
   return bytes;
@@ -99,7 +103,8 @@ void BM_CellularFlowStep(benchmark::State& state) {
     long left = 1;
     const auto start = std::chrono::steady_clock::now();
     integrator.run(1e9, [&](const particles::MreIntegrator&) { return --left > 0; });
-    const double step = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double step =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double pass = stream.pass_seconds();
     step_best = std::min(step_best, step);
     step_sum += step;
@@ -115,8 +120,10 @@ void BM_CellularFlowStep(benchmark::State& state) {
   state.counters["bytes_per_particle"] = bytes;
   state.counters["achieved_GBps_best"] = particles * bytes / step_best / 1e9;
   state.counters["stream_GBps_best"] = StreamReference::bytes() / stream_best / 1e9;
-  state.counters["fraction_best"] = (particles * bytes / step_best) / (StreamReference::bytes() / stream_best);
-  state.counters["fraction_mean"] = (particles * bytes / (step_sum / iteration_count)) / (StreamReference::bytes() / (stream_sum / iteration_count));
+  state.counters["fraction_best"] =
+      (particles * bytes / step_best) / (StreamReference::bytes() / stream_best);
+  state.counters["fraction_mean"] = (particles * bytes / (step_sum / iteration_count)) /
+                                    (StreamReference::bytes() / (stream_sum / iteration_count));
   state.counters["threads"] = omp_get_max_threads();
 }
 

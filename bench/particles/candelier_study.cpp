@@ -30,7 +30,8 @@ Result run(history::Method method, int exponentials, double dt, double end) {
   m.history.method = method;
   m.history.order = 2;
   m.history.window = 0.1;
-  if (method == history::Method::window_tail) m.history.kernel = history::kernel_table("I1", exponentials);
+  if (method == history::Method::window_tail)
+    m.history.kernel = history::kernel_table("I1", exponentials);
   const flows::SolidBodyRotation flow(flows::SolidBodyRotationParameters{});
   particles::MreIntegrator integrator(flow, m, dt);
   particles::Release release;
@@ -67,7 +68,8 @@ int main(int argc, char** argv) {
     };
     emit("none", 0, run(history::Method::none, 0, dt, end));
     emit("full", 0, run(history::Method::full, 0, dt, end));
-    for (int m = 1; m <= 10; ++m) emit("window_tail", m, run(history::Method::window_tail, m, dt, end));
+    for (int m = 1; m <= 10; ++m)
+      emit("window_tail", m, run(history::Method::window_tail, m, dt, end));
   }
   return 0;
 }

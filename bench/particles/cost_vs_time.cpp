@@ -38,10 +38,14 @@ int main(int argc, char** argv) {
     m.history.order = 2;
     m.history.window = 0.1;
     m.history.kernel = history::kernel_table("I1", 10);
-    if (name == "none") m.history.method = history::Method::none;
-    else if (name == "window_tail") m.history.method = history::Method::window_tail;
-    else if (name == "full") m.history.method = history::Method::full;
-    else if (name == "window") m.history.method = history::Method::window;
+    if (name == "none")
+      m.history.method = history::Method::none;
+    else if (name == "window_tail")
+      m.history.method = history::Method::window_tail;
+    else if (name == "full")
+      m.history.method = history::Method::full;
+    else if (name == "window")
+      m.history.method = history::Method::window;
     else {
       std::cerr << "unknown method " << name << "\n";
       return 1;
@@ -53,8 +57,9 @@ int main(int argc, char** argv) {
     const double side = 2 * M_PI * 0.1;
     for (long j = 0; j < n; ++j) {
       for (long i = 0; i < n; ++i) {
-        release.positions.emplace_back((static_cast<double>(i) + 0.5) * side / static_cast<double>(n),
-                                       (static_cast<double>(j) + 0.5) * side / static_cast<double>(n), 0.0);
+        release.positions.emplace_back(
+            (static_cast<double>(i) + 0.5) * side / static_cast<double>(n),
+            (static_cast<double>(j) + 0.5) * side / static_cast<double>(n), 0.0);
       }
     }
     release.radius = 3.9685e-4;

@@ -23,13 +23,15 @@ namespace riley::app {
 using io::NumberRule;
 
 CLI::App* add_check_subcommand(CLI::App& cli, CheckOptions& options) {
-  CLI::App* check = cli.add_subcommand(
-      "check", "Report which physics matters for a case: the Maxey-Riley applicability "
-               "conditions and force sizes of Casas (2019) Chapter 2");
+  CLI::App* check =
+      cli.add_subcommand("check",
+                         "Report which physics matters for a case: the Maxey-Riley applicability "
+                         "conditions and force sizes of Casas (2019) Chapter 2");
   check->add_option("case", options.case_file, "Case file (TOML)")->required();
-  check->add_option("--set", options.overrides,
-                    "Override a case key with a TOML value, e.g. --set particles.radius=1e-4 "
-                    "(repeatable)")
+  check
+      ->add_option("--set", options.overrides,
+                   "Override a case key with a TOML value, e.g. --set particles.radius=1e-4 "
+                   "(repeatable)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   check->add_option("--format", options.format, "Output format: text (one screen) or json")
@@ -68,9 +70,9 @@ namespace {
 
 // Re_d up to which each finite-Re drag law of particles/forces/drag_laws.hpp was fitted.
 double drag_law_range(std::string_view name) {
-  if (name == "schiller_naumann") return 2e5;   // with the Newton branch (Clift et al. 1978)
+  if (name == "schiller_naumann") return 2e5;  // with the Newton branch (Clift et al. 1978)
   if (name == "haider_levenspiel") return 2.6e5;
-  if (name == "ganser") return 1e5;             // on Re* = Re_d K1 K2 (Re_d for a sphere)
+  if (name == "ganser") return 1e5;  // on Re* = Re_d K1 K2 (Re_d for a sphere)
   if (name == "chien") return 5000;
   return 1000;  // a law not listed here: the common range of sphere correlations
 }
@@ -89,17 +91,27 @@ validity::ForceSelection force_selection(const particles::MreModel& model) {
   s.history = model.history.method != history::Method::none;
   s.shear_lift_name = std::string(particles::shear_lift_law_name(f.shear_lift));
   switch (f.shear_lift) {
-    case particles::ShearLiftLaw::none: s.shear_lift = validity::ShearLiftModel::none; break;
-    case particles::ShearLiftLaw::saffman: s.shear_lift = validity::ShearLiftModel::saffman; break;
-    default: s.shear_lift = validity::ShearLiftModel::correlation; break;  // mei
+    case particles::ShearLiftLaw::none:
+      s.shear_lift = validity::ShearLiftModel::none;
+      break;
+    case particles::ShearLiftLaw::saffman:
+      s.shear_lift = validity::ShearLiftModel::saffman;
+      break;
+    default:
+      s.shear_lift = validity::ShearLiftModel::correlation;
+      break;  // mei
   }
   s.spin_lift_name = std::string(particles::spin_lift_law_name(f.spin_lift));
   switch (f.spin_lift) {
-    case particles::SpinLiftLaw::none: s.spin_lift = validity::SpinLiftModel::none; break;
+    case particles::SpinLiftLaw::none:
+      s.spin_lift = validity::SpinLiftModel::none;
+      break;
     case particles::SpinLiftLaw::rubinow_keller:
       s.spin_lift = validity::SpinLiftModel::rubinow_keller;
       break;
-    default: s.spin_lift = validity::SpinLiftModel::correlation; break;
+    default:
+      s.spin_lift = validity::SpinLiftModel::correlation;
+      break;
   }
   s.faxen = f.faxen;
   return s;
@@ -170,20 +182,20 @@ double size_spread(const std::vector<ParticleKind>& kinds) {
 std::string label(const ParticleKind& kind, std::size_t kind_count) {
   if (kind_count == 1) return "";
   std::string releases;
-  for (std::size_t r : kind.releases) releases += fmt::format("{}{}", releases.empty() ? "" : ", ", r);
+  for (std::size_t r : kind.releases)
+    releases += fmt::format("{}{}", releases.empty() ? "" : ", ", r);
   return fmt::format("particles.release[{}]", releases);
 }
 
 }  // namespace
 
-std::vector<validity::Report> assess_particle_case(const ParticleCase& pc,
-                                                   const ValidityHints& h) {
+std::vector<validity::Report> assess_particle_case(const ParticleCase& pc, const ValidityHints& h) {
   const std::vector<ParticleKind> kinds = particle_kinds(pc.releases);
   validity::Input base;
   base.fluid.density = pc.model.fluid.density;
   base.fluid.kinematic_viscosity = pc.model.fluid.kinematic_viscosity;
-  base.fluid.is_gas = h.fluid_phase == "gas" ||
-                      (h.fluid_phase == "auto" && pc.model.fluid.density < 100.0);
+  base.fluid.is_gas =
+      h.fluid_phase == "gas" || (h.fluid_phase == "auto" && pc.model.fluid.density < 100.0);
   base.fluid.temperature = h.temperature;
   base.fluid.mean_free_path = h.mean_free_path;
   if (base.fluid.is_gas && !h.mean_free_path) {
@@ -239,9 +251,8 @@ int run_check_command(const CheckOptions& options) {
   const ValidityHints hints = read_validity_hints(c);
   c.reject_unknown_keys();
   const std::vector<validity::Report> reports = assess_particle_case(pc, hints);
-  const std::string out = options.format == "json"
-                              ? validity::render_json(reports)
-                              : validity_text(reports);
+  const std::string out =
+      options.format == "json" ? validity::render_json(reports) : validity_text(reports);
   std::fputs(out.c_str(), stdout);
   return 0;
 }

@@ -9,8 +9,8 @@ namespace riley::app {
 
 struct RunOptions {
   std::string case_file;
-  std::string output_directory;         // empty: [output] directory of the case
-  std::vector<std::string> overrides;   // --set key=value
+  std::string output_directory;        // empty: [output] directory of the case
+  std::vector<std::string> overrides;  // --set key=value
   bool quiet = false;
   int threads = 0;
 };

@@ -37,7 +37,8 @@ void register_extra_commands(CLI::App& cli) {
 #ifdef RILEY_HAS_RECOVER
   recover_command = cli.add_subcommand(
       "recover", "Recover derivatives of an analytic field on a mesh (thesis §4.4) into a .vtu");
-  recover_command->add_option("mesh", recover_options.mesh_file, "gmsh mesh (.msh 4.1)")->required();
+  recover_command->add_option("mesh", recover_options.mesh_file, "gmsh mesh (.msh 4.1)")
+      ->required();
   recover_command->add_option("--field", recover_options.field, "sines | ethier")
       ->capture_default_str();
   recover_command->add_option("--method", recover_options.method, "standard | l2 | ppr | ffc")

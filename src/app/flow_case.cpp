@@ -10,7 +10,8 @@ namespace riley::app {
 
 using io::NumberRule;
 
-std::unique_ptr<flows::FlowField> read_flow(io::CaseFile& c, const particles::FluidProperties& fluid) {
+std::unique_ptr<flows::FlowField> read_flow(io::CaseFile& c,
+                                            const particles::FluidProperties& fluid) {
   const std::string k = "fluid.flow.";
   const flows::FlowKind kind =
       read_choice(c, k + "type", flows::FlowKind::uniform, flows::flow_kind_names);

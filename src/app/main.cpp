@@ -2,9 +2,9 @@
 //   riley run CASE.toml [--output DIR] [--set key=value ...] [--quiet] [--threads N]
 //   riley --help | --version
 // Exit status: 0 success, 1 bad input, 2 the computation failed, 130/143 interrupted.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <omp.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <exception>
@@ -16,12 +16,14 @@
 
 int main(int argc, char** argv) {
   using namespace riley;
-  CLI::App cli{"Riley: Euler-Lagrange simulation of particle-laden flows (Maxey-Riley particles "
-               "with the Boussinesq-Basset history force, DEM contacts, stabilized FEM fluid)."};
+  CLI::App cli{
+      "Riley: Euler-Lagrange simulation of particle-laden flows (Maxey-Riley particles "
+      "with the Boussinesq-Basset history force, DEM contacts, stabilized FEM fluid)."};
   cli.set_version_flag("--version", fmt::format("riley {} (commit {})", kVersion, kGitCommit));
   cli.require_subcommand(1);
-  cli.footer("Run `riley <command> --help` for the options of a command.\n"
-             "Documentation: docs/user-guide.md, docs/case-reference.md.\n");
+  cli.footer(
+      "Run `riley <command> --help` for the options of a command.\n"
+      "Documentation: docs/user-guide.md, docs/case-reference.md.\n");
 
   app::RunOptions run_options;
   CLI::App* run = cli.add_subcommand("run", "Run a simulation described by a TOML case file");

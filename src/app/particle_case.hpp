@@ -33,6 +33,7 @@ struct ParticleCase {
 ParticleCase read_particle_case(io::CaseFile& c);
 
 // The analytic flow of [fluid.flow].
-std::unique_ptr<flows::FlowField> read_flow(io::CaseFile& c, const particles::FluidProperties& fluid);
+std::unique_ptr<flows::FlowField> read_flow(io::CaseFile& c,
+                                            const particles::FluidProperties& fluid);
 
 }  // namespace riley::app

@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -190,11 +190,12 @@ int run_particle_case(io::CaseFile& c, const RunContext& context) {
 
   const double wall = timer.seconds();
   const long steps = integrator.step_count();
-  core::info("riley: {} {} steps ({} particle{}) in {:.3g} s wall, {:.3g} particle-steps/s; "
-             "history state {} B/particle",
-             core::interrupt_requested() ? "interrupted after" : "done:", steps, particle_count,
-             particle_count == 1 ? "" : "s", wall, wall > 0 ? particle_steps / wall : 0.0,
-             integrator.history_bytes_per_particle());
+  core::info(
+      "riley: {} {} steps ({} particle{}) in {:.3g} s wall, {:.3g} particle-steps/s; "
+      "history state {} B/particle",
+      core::interrupt_requested() ? "interrupted after" : "done:", steps, particle_count,
+      particle_count == 1 ? "" : "s", wall, wall > 0 ? particle_steps / wall : 0.0,
+      integrator.history_bytes_per_particle());
   core::info("riley: results in {}/", context.output_directory.string());
   if (core::interrupt_requested()) return 128 + core::interrupt_signal();
   return 0;

@@ -68,7 +68,8 @@ void prepare_output(const io::CaseFile& c, const RunContext& context) {
       "# Resolved case: {} with every default filled in.\n"
       "# Written by riley {} (commit {}) on {:%Y-%m-%d %H:%M:%S} UTC.\n"
       "# Re-run it with: riley run case.resolved.toml\n",
-      c.source_name(), kVersion, kGitCommit, fmt::gmtime(std::chrono::system_clock::to_time_t(now)));
+      c.source_name(), kVersion, kGitCommit,
+      fmt::gmtime(std::chrono::system_clock::to_time_t(now)));
   io::write_text_atomically(context.output_directory / "case.resolved.toml",
                             header + c.resolved_text());
 }

@@ -21,7 +21,11 @@ void install_interrupt_handler() {
   std::signal(SIGTERM, on_signal);
 }
 
-bool interrupt_requested() { return received_signal != 0; }
-int interrupt_signal() { return received_signal; }
+bool interrupt_requested() {
+  return received_signal != 0;
+}
+int interrupt_signal() {
+  return received_signal;
+}
 
 }  // namespace riley::core

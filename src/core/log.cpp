@@ -8,8 +8,12 @@ namespace {
 std::atomic<Verbosity> current_verbosity{Verbosity::normal};
 }
 
-void set_verbosity(Verbosity v) { current_verbosity = v; }
-Verbosity verbosity() { return current_verbosity; }
+void set_verbosity(Verbosity v) {
+  current_verbosity = v;
+}
+Verbosity verbosity() {
+  return current_verbosity;
+}
 
 void print_info(std::string_view message) {
   if (current_verbosity == Verbosity::quiet) return;

@@ -16,7 +16,9 @@ ProgressLine::ProgressLine(double start_time, double end_time, bool enabled)
       end_time_(end_time),
       active_(enabled && isatty(STDERR_FILENO) == 1 && verbosity() != Verbosity::quiet) {}
 
-ProgressLine::~ProgressLine() { finish(); }
+ProgressLine::~ProgressLine() {
+  finish();
+}
 
 namespace {
 std::string format_duration(double seconds) {

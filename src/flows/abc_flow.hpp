@@ -27,8 +27,8 @@ class AbcFlow final : public FlowField {
   explicit AbcFlow(const AbcFlowParameters& parameters);
   std::string name() const override { return "abc"; }
   FlowSample sample(const Vec3& x, double t) const override;
-  void sample_block(std::size_t count, const double* x, const double* y, const double* z,
-                    double t, const FlowNeeds& needs, FlowBlock& out) const override;
+  void sample_block(std::size_t count, const double* x, const double* y, const double* z, double t,
+                    const FlowNeeds& needs, FlowBlock& out) const override;
   Periodicity periodicity() const override;
   // U = √(A² + B² + C²) (the rms speed over the box), L = 1/k, T = L/U.
   FlowScales scales() const override;

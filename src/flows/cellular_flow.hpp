@@ -18,9 +18,9 @@ namespace riley::flows {
 
 // Defaults: thesis Table 3.1.
 struct CellularFlowParameters {
-  double velocity = 0.3;                        // U (m/s)
-  double length = 0.1;                          // L (m)
-  double modulation_amplitude = 2.72;           // k (-)
+  double velocity = 0.3;                           // U (m/s)
+  double length = 0.1;                             // L (m)
+  double modulation_amplitude = 2.72;              // k (-)
   double modulation_frequency = std::numbers::pi;  // ω (-): angular frequency in units of U/L
 };
 
@@ -29,8 +29,8 @@ class CellularFlow final : public FlowField {
   explicit CellularFlow(const CellularFlowParameters& parameters);
   std::string name() const override { return "cellular"; }
   FlowSample sample(const Vec3& x, double t) const override;
-  void sample_block(std::size_t count, const double* x, const double* y, const double* z,
-                    double t, const FlowNeeds& needs, FlowBlock& out) const override;
+  void sample_block(std::size_t count, const double* x, const double* y, const double* z, double t,
+                    const FlowNeeds& needs, FlowBlock& out) const override;
   Periodicity periodicity() const override;
   FlowScales scales() const override;
   const CellularFlowParameters& parameters() const { return parameters_; }

@@ -6,7 +6,9 @@ namespace riley::flows {
 
 static_assert(std::variant_size_v<FlowParameters> == flow_kind_names.size());
 
-std::string_view flow_kind_name(FlowKind kind) { return name_of(kind, flow_kind_names); }
+std::string_view flow_kind_name(FlowKind kind) {
+  return name_of(kind, flow_kind_names);
+}
 
 FlowKind flow_kind_from_name(std::string_view name) {
   return enum_from_name<FlowKind>(name, flow_kind_names, "flow");
@@ -18,12 +20,18 @@ FlowKind kind_of(const FlowParameters& parameters) {
 
 FlowParameters default_parameters(FlowKind kind) {
   switch (kind) {
-    case FlowKind::uniform: return UniformFlowParameters{};
-    case FlowKind::solid_body_rotation: return SolidBodyRotationParameters{};
-    case FlowKind::cellular: return CellularFlowParameters{};
-    case FlowKind::taylor_green: return TaylorGreenParameters{};
-    case FlowKind::abc: return AbcFlowParameters{};
-    case FlowKind::oscillating: return OscillatingFlowParameters{};
+    case FlowKind::uniform:
+      return UniformFlowParameters{};
+    case FlowKind::solid_body_rotation:
+      return SolidBodyRotationParameters{};
+    case FlowKind::cellular:
+      return CellularFlowParameters{};
+    case FlowKind::taylor_green:
+      return TaylorGreenParameters{};
+    case FlowKind::abc:
+      return AbcFlowParameters{};
+    case FlowKind::oscillating:
+      return OscillatingFlowParameters{};
   }
   return UniformFlowParameters{};
 }

@@ -49,8 +49,9 @@ namespace point_detail {
 
 // flatten: the kernel (a lambda) must be inlined for the loop to vectorize.
 template <bool Gradient, bool Laplacian, class Kernel>
-[[gnu::flatten]] void block_loop(std::size_t count, const double* __restrict x, const double* __restrict y,
-                const double* __restrict z, FlowBlock& __restrict out, const Kernel& kernel) {
+[[gnu::flatten]] void block_loop(std::size_t count, const double* __restrict x,
+                                 const double* __restrict y, const double* __restrict z,
+                                 FlowBlock& __restrict out, const Kernel& kernel) {
 #pragma omp simd
   for (std::size_t i = 0; i < count; ++i) {
     const PointValues p = kernel(x[i], y[i], z[i]);

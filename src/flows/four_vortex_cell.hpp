@@ -16,10 +16,8 @@
 
 namespace riley::flows::detail {
 
-[[gnu::always_inline]] inline PointValues four_vortex_cell(double amplitude,
-                                                           double amplitude_rate,
-                                                           double wavenumber, double x,
-                                                           double y) {
+[[gnu::always_inline]] inline PointValues four_vortex_cell(double amplitude, double amplitude_rate,
+                                                           double wavenumber, double x, double y) {
   const SinCos ex = simd_sincos(wavenumber * x);
   const SinCos ey = simd_sincos(wavenumber * y);
   const double ak = amplitude * wavenumber;

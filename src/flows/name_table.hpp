@@ -24,7 +24,8 @@ Enum enum_from_name(std::string_view name, const std::array<std::string_view, N>
   for (std::size_t i = 0; i < N; ++i) {
     if (names[i] == name) return static_cast<Enum>(i);
   }
-  std::string message = "unknown " + std::string(what) + " \"" + std::string(name) + "\"; expected one of:";
+  std::string message =
+      "unknown " + std::string(what) + " \"" + std::string(name) + "\"; expected one of:";
   for (std::size_t i = 0; i < N; ++i) message += (i == 0 ? " " : ", ") + std::string(names[i]);
   throw core::InputError("", message);
 }

@@ -23,8 +23,8 @@ class OscillatingFlow final : public FlowField {
   explicit OscillatingFlow(const OscillatingFlowParameters& parameters);
   std::string name() const override { return "oscillating"; }
   FlowSample sample(const Vec3& x, double t) const override;
-  void sample_block(std::size_t count, const double* x, const double* y, const double* z,
-                    double t, const FlowNeeds& needs, FlowBlock& out) const override;
+  void sample_block(std::size_t count, const double* x, const double* y, const double* z, double t,
+                    const FlowNeeds& needs, FlowBlock& out) const override;
   // U = |U0| + |U1| (peak speed), T = 1/ω, L = U T.
   FlowScales scales() const override;
   double kinematic_pressure(const Vec3& x, double t) const;  // p/ρ (m²/s²)

@@ -14,13 +14,12 @@ namespace riley::flows::detail {
 
 inline void require_positive(double value, std::string_view flow, std::string_view parameter) {
   if (!(value > 0) || !std::isfinite(value)) {
-    throw core::InputError("", fmt::format("{} flow: {} must be positive and finite (got {})",
-                                           flow, parameter, value));
+    throw core::InputError("", fmt::format("{} flow: {} must be positive and finite (got {})", flow,
+                                           parameter, value));
   }
 }
 
-inline void require_non_negative(double value, std::string_view flow,
-                                 std::string_view parameter) {
+inline void require_non_negative(double value, std::string_view flow, std::string_view parameter) {
   if (!(value >= 0) || !std::isfinite(value)) {
     throw core::InputError("", fmt::format("{} flow: {} must be non-negative and finite (got {})",
                                            flow, parameter, value));
@@ -29,8 +28,8 @@ inline void require_non_negative(double value, std::string_view flow,
 
 inline void require_finite(double value, std::string_view flow, std::string_view parameter) {
   if (!std::isfinite(value)) {
-    throw core::InputError("", fmt::format("{} flow: {} must be finite (got {})", flow,
-                                           parameter, value));
+    throw core::InputError(
+        "", fmt::format("{} flow: {} must be finite (got {})", flow, parameter, value));
   }
 }
 

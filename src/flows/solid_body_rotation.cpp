@@ -8,8 +8,8 @@
 namespace riley::flows {
 namespace {
 
-[[gnu::always_inline]] inline PointValues rotation_point(double wx, double wy, double wz,
-                                                         double rx, double ry, double rz) {
+[[gnu::always_inline]] inline PointValues rotation_point(double wx, double wy, double wz, double rx,
+                                                         double ry, double rz) {
   PointValues p = zero_point_values();
   // u = Ω × r
   p.u[0] = wy * rz - wz * ry;

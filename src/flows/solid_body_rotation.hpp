@@ -22,8 +22,8 @@ class SolidBodyRotation final : public FlowField {
   explicit SolidBodyRotation(const SolidBodyRotationParameters& parameters);
   std::string name() const override { return "solid_body_rotation"; }
   FlowSample sample(const Vec3& x, double t) const override;
-  void sample_block(std::size_t count, const double* x, const double* y, const double* z,
-                    double t, const FlowNeeds& needs, FlowBlock& out) const override;
+  void sample_block(std::size_t count, const double* x, const double* y, const double* z, double t,
+                    const FlowNeeds& needs, FlowBlock& out) const override;
   FlowScales scales() const override;
   double kinematic_pressure(const Vec3& x, double t) const;  // p/ρ = |Ω × (x − c)|²/2
   const SolidBodyRotationParameters& parameters() const { return parameters_; }

@@ -13,9 +13,8 @@ namespace riley::flows {
 namespace {
 
 // frozen_3d: u = U (s_x c_y c_z, −c_x s_y c_z, 0), ∂u/∂t = 0; Δu = −3k² u; G u below.
-[[gnu::always_inline]] inline PointValues frozen_taylor_green_3d(double velocity,
-                                                                 double wavenumber, double x,
-                                                                 double y, double z) {
+[[gnu::always_inline]] inline PointValues frozen_taylor_green_3d(double velocity, double wavenumber,
+                                                                 double x, double y, double z) {
   const SinCos ex = simd_sincos(wavenumber * x);
   const SinCos ey = simd_sincos(wavenumber * y);
   const double kz = wavenumber * z;

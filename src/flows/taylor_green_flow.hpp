@@ -32,8 +32,8 @@ class TaylorGreenFlow final : public FlowField {
   explicit TaylorGreenFlow(const TaylorGreenParameters& parameters);
   std::string name() const override { return "taylor_green"; }
   FlowSample sample(const Vec3& x, double t) const override;
-  void sample_block(std::size_t count, const double* x, const double* y, const double* z,
-                    double t, const FlowNeeds& needs, FlowBlock& out) const override;
+  void sample_block(std::size_t count, const double* x, const double* y, const double* z, double t,
+                    const FlowNeeds& needs, FlowBlock& out) const override;
   Periodicity periodicity() const override;
   FlowScales scales() const override;  // U, L = 1/k, T = L/U
   // p/ρ (m²/s²) that makes decaying_2d a Navier–Stokes solution; frozen_3d is not one and

@@ -18,9 +18,8 @@ FlowSample UniformFlow::sample(const Vec3&, double) const {
   return s;
 }
 
-void UniformFlow::sample_block(std::size_t count, const double* x, const double* y,
-                               const double* z, double, const FlowNeeds& needs,
-                               FlowBlock& out) const {
+void UniformFlow::sample_block(std::size_t count, const double* x, const double* y, const double* z,
+                               double, const FlowNeeds& needs, FlowBlock& out) const {
   const Vec3 u = parameters_.velocity;
   evaluate_block(count, x, y, z, needs, out, [=](double, double, double) {
     PointValues p = zero_point_values();

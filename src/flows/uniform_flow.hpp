@@ -17,8 +17,8 @@ class UniformFlow final : public FlowField {
   explicit UniformFlow(const UniformFlowParameters& parameters);
   std::string name() const override { return "uniform"; }
   FlowSample sample(const Vec3& x, double t) const override;
-  void sample_block(std::size_t count, const double* x, const double* y, const double* z,
-                    double t, const FlowNeeds& needs, FlowBlock& out) const override;
+  void sample_block(std::size_t count, const double* x, const double* y, const double* z, double t,
+                    const FlowNeeds& needs, FlowBlock& out) const override;
   FlowScales scales() const override;
   double kinematic_pressure(const Vec3&, double) const { return 0.0; }  // p/ρ (m²/s²)
   const UniformFlowParameters& parameters() const { return parameters_; }

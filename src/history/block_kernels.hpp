@@ -14,13 +14,13 @@ namespace riley::history::detail {
 // What every particle needs at this step (thesis Eq. 3.19, 3.26, 3.34–3.35): the same for all
 // particles, computed once in advance().
 struct StepPlan {
-  int active_rows = 0;              // ring slots that may carry a weight
+  int active_rows = 0;                 // ring slots that may carry a weight
   const double* row_weight = nullptr;  // w_j = √h μ_j at the slot of τ_{n−j}; 0 at τ_n
-  int tail_terms = 0;               // m (window_tail only)
-  int tail_row = 0;                 // first row of a_i F_i in a block
-  const double* decay = nullptr;    // e^{β_i Δt}
-  bool interval_left = false;       // the oldest window interval moves to the tail now
-  int departed_points = 0;          // p + 1 points of its interpolant
+  int tail_terms = 0;                  // m (window_tail only)
+  int tail_row = 0;                    // first row of a_i F_i in a block
+  const double* decay = nullptr;       // e^{β_i Δt}
+  bool interval_left = false;          // the oldest window interval moves to the tail now
+  int departed_points = 0;             // p + 1 points of its interpolant
   std::array<int, kMaxQuadratureOrder + 1> departed_row{};
   const double* departed_weight = nullptr;  // [i][q]: a_i √(e/t_i) e^{β_i D} h c_q(β_i h)
 };

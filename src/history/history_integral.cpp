@@ -22,7 +22,6 @@ using detail::partial_block_known_part;
 using detail::StepPlan;
 using detail::whole_block_known_part;
 
-
 int checked_window_steps(const Settings& settings, double quadrature_step) {
   if (settings.method != Method::window && settings.method != Method::window_tail) {
     return 0;
@@ -177,8 +176,8 @@ struct HistoryIntegral::State {
       for (int i = 0; i < tail_terms; ++i) {
         exponential_interval_weights(beta[i] * quadrature_step,
                                      std::span<double>(c.data(), points));
-        const double scale = settings.kernel.a[i] * alpha[i] * std::exp(beta[i] * distance) *
-                             quadrature_step;
+        const double scale =
+            settings.kernel.a[i] * alpha[i] * std::exp(beta[i] * distance) * quadrature_step;
         for (int q = 0; q < points; ++q) {
           departed_weight[static_cast<std::size_t>(i) * points + q] = scale * c[q];
         }
@@ -244,7 +243,9 @@ void HistoryIntegral::advance() {
   s.plan_step();
 }
 
-double HistoryIntegral::current_weight() const { return state_->current_weight; }
+double HistoryIntegral::current_weight() const {
+  return state_->current_weight;
+}
 
 void HistoryIntegral::known_part(std::size_t first, std::size_t count, double* kx, double* ky,
                                  double* kz) {
@@ -268,10 +269,18 @@ void HistoryIntegral::known_part(std::size_t first, std::size_t count, double* k
       return;
     }
     switch (points) {
-      case 0: whole_block_known_part<0>(plan, block, kx + at, ky + at, kz + at); break;
-      case 2: whole_block_known_part<2>(plan, block, kx + at, ky + at, kz + at); break;
-      case 3: whole_block_known_part<3>(plan, block, kx + at, ky + at, kz + at); break;
-      default: whole_block_known_part<4>(plan, block, kx + at, ky + at, kz + at); break;
+      case 0:
+        whole_block_known_part<0>(plan, block, kx + at, ky + at, kz + at);
+        break;
+      case 2:
+        whole_block_known_part<2>(plan, block, kx + at, ky + at, kz + at);
+        break;
+      case 3:
+        whole_block_known_part<3>(plan, block, kx + at, ky + at, kz + at);
+        break;
+      default:
+        whole_block_known_part<4>(plan, block, kx + at, ky + at, kz + at);
+        break;
     }
   });
 }
@@ -297,9 +306,13 @@ void HistoryIntegral::finish_step() {
   s.phase = State::Phase::before_step;
 }
 
-std::size_t HistoryIntegral::size() const { return state_->count; }
+std::size_t HistoryIntegral::size() const {
+  return state_->count;
+}
 
-const Settings& HistoryIntegral::settings() const { return state_->settings; }
+const Settings& HistoryIntegral::settings() const {
+  return state_->settings;
+}
 
 std::size_t HistoryIntegral::bytes_per_particle() const {
   const State& s = *state_;
@@ -316,18 +329,28 @@ std::size_t HistoryIntegral::bytes_per_particle() const {
   return 0;
 }
 
-int HistoryIntegral::window_steps() const { return state_->window_steps; }
+int HistoryIntegral::window_steps() const {
+  return state_->window_steps;
+}
 
 double HistoryIntegral::window_time() const {
   return state_->window_steps * state_->quadrature_step;
 }
 
-double HistoryIntegral::quadrature_step() const { return state_->quadrature_step; }
+double HistoryIntegral::quadrature_step() const {
+  return state_->quadrature_step;
+}
 
-long HistoryIntegral::step() const { return static_cast<long>(state_->clock.step()); }
+long HistoryIntegral::step() const {
+  return static_cast<long>(state_->clock.step());
+}
 
-double HistoryIntegral::phi() const { return state_->clock.phi(); }
+double HistoryIntegral::phi() const {
+  return state_->clock.phi();
+}
 
-int HistoryIntegral::intervals() const { return state_->clock.intervals(); }
+int HistoryIntegral::intervals() const {
+  return state_->clock.intervals();
+}
 
 }  // namespace riley::history

@@ -89,12 +89,12 @@ class HistoryIntegral {
   std::size_t bytes_per_particle() const;
 
   // Derived grid quantities (additions to the contract).
-  int window_steps() const;       // N_w (0 for full and none)
-  double window_time() const;     // N_w h, the t_w that scales the tail kernel
-  double quadrature_step() const; // h = N_q Δt
-  long step() const;              // k: steps taken since start
-  double phi() const;             // φ of the current step, in (0, 1]
-  int intervals() const;          // n: quadrature intervals in the window now
+  int window_steps() const;        // N_w (0 for full and none)
+  double window_time() const;      // N_w h, the t_w that scales the tail kernel
+  double quadrature_step() const;  // h = N_q Δt
+  long step() const;               // k: steps taken since start
+  double phi() const;              // φ of the current step, in (0, 1]
+  int intervals() const;           // n: quadrature intervals in the window now
 
  private:
   struct State;

@@ -104,8 +104,8 @@ double i2_cost(const KernelTable& kernel) {
     const double b_i = 0.5 * kernel.a[i] / (t_i * std::sqrt(t_i)) * std::exp(0.5);
     const double lambda_i = 0.5 / t_i;
     // Cross term −b_i ∫_1^∞ τ^{−3/2} e^{−λτ} = −b_i (2e^{−λ} − 2√(πλ) erfc(√λ)).
-    integral -= b_i * (2.0 * std::exp(-lambda_i) -
-                       2.0 * std::sqrt(std::numbers::pi * lambda_i) * std::erfc(std::sqrt(lambda_i)));
+    integral -= b_i * (2.0 * std::exp(-lambda_i) - 2.0 * std::sqrt(std::numbers::pi * lambda_i) *
+                                                       std::erfc(std::sqrt(lambda_i)));
     for (std::size_t j = 0; j < m; ++j) {
       const double t_j = kernel.t_normalized[j];
       const double b_j = 0.5 * kernel.a[j] / (t_j * std::sqrt(t_j)) * std::exp(0.5);
@@ -158,8 +158,8 @@ QuadraticCost i2t_quadratic_form(const std::vector<double>& t_normalized) {
     const double b_i = 0.5 / (t_i * std::sqrt(t_i)) * std::exp(0.5);
     const double lambda_i = 0.5 / t_i;
     // ∫_1^∞ τ K_B' K̃_i' = ∫ τ (−½ τ^{−3/2})(−b_i e^{−λτ}) = ½ b_i √(π/λ) erfc(√λ).
-    const double cross = 0.5 * b_i * std::sqrt(std::numbers::pi / lambda_i) *
-                         std::erfc(std::sqrt(lambda_i));
+    const double cross =
+        0.5 * b_i * std::sqrt(std::numbers::pi / lambda_i) * std::erfc(std::sqrt(lambda_i));
     cost.linear[i] = 2.0 * (at_window_i + cross);
     for (int j = 0; j < m; ++j) {
       const double t_j = t_normalized[j];
@@ -200,8 +200,8 @@ double periodic_error(const KernelTable& kernel, double window, int phases) {
   for (std::size_t i = 0; i < kernel.size(); ++i) {
     const double t_i = kernel.t_normalized[i] * window;
     const Complex exponent(-0.5 / t_i, 1.0);
-    amplitude += kernel.a[i] * std::sqrt(std::numbers::e / t_i) * std::exp(exponent * window) /
-                 exponent;
+    amplitude +=
+        kernel.a[i] * std::sqrt(std::numbers::e / t_i) * std::exp(exponent * window) / exponent;
   }
   double sum = 0.0;
   for (int p = 0; p < phases; ++p) {

@@ -37,8 +37,8 @@ double i2t_cost(const KernelTable& kernel);
 
 // For fixed t̃_i, I_2t is quadratic in a (thesis Appendix E, Eq. E.1–E.10; the I_2tH problem of
 // van Hinsberg et al. 2011): I_2t(a) = ½ aᵀ A a − bᵀ a + c with
-//   A_ij = 2 [K̃_i(1) K̃_j(1) + ∫_1^∞ τ K̃_i' K̃_j' dτ],  b_j = 2 [K_B(1) K̃_j(1) + ∫_1^∞ τ K_B' K̃_j' dτ],
-//   c = K_B(1)² + ∫_1^∞ τ (K_B')² dτ = 5/4,
+//   A_ij = 2 [K̃_i(1) K̃_j(1) + ∫_1^∞ τ K̃_i' K̃_j' dτ],  b_j = 2 [K_B(1) K̃_j(1) + ∫_1^∞ τ K_B' K̃_j'
+//   dτ], c = K_B(1)² + ∫_1^∞ τ (K_B')² dτ = 5/4,
 // K̃_i(τ) = t̃_i^{−1/2} e^{(1 − τ/t̃_i)/2} (a_i = 1). A is m×m, row-major, symmetric positive
 // semi-definite; minimizing over 0 ≤ a ≤ 1 is the box-constrained QP of Eq. (3.47).
 struct QuadraticCost {

@@ -1,6 +1,7 @@
 #pragma once
-// Coefficients of the exponential tail kernel K_T(τ) = Σ a_i K_i(τ), K_i(τ) = √(e/t_i)·e^{−τ/(2t_i)},
-// t_i = t̃_i t_w (thesis Eq. 3.13–3.15, 3.38): tables F.1 (cost I_1) and F.2 (cost I_2t), m = 1…10.
+// Coefficients of the exponential tail kernel K_T(τ) = Σ a_i K_i(τ), K_i(τ) =
+// √(e/t_i)·e^{−τ/(2t_i)}, t_i = t̃_i t_w (thesis Eq. 3.13–3.15, 3.38): tables F.1 (cost I_1) and F.2
+// (cost I_2t), m = 1…10.
 #include <string>
 #include <string_view>
 #include <vector>

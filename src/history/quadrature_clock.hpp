@@ -6,8 +6,8 @@
 //
 //   g      = ⌈k / N_q⌉            index of the newest point (it becomes τ_g = t0 + g h when φ = 1)
 //   φ      = (k − (g − 1) N_q)/N_q ∈ (0, 1]
-//   n      = min(g, N_w)          quadrature intervals in the window: n − 1 of length h, the last φh
-//   window = (n − 1 + φ) h        = t_w + (φ − 1)h once the window is full (thesis Eq. 3.33)
+//   n      = min(g, N_w)          quadrature intervals in the window: n − 1 of length h, the last
+//   φh window = (n − 1 + φ) h        = t_w + (φ − 1)h once the window is full (thesis Eq. 3.33)
 //
 // The window holds the points g − n … g. When a new quadrature interval starts (φ = 1/N_q) and the
 // window is full, the oldest point g − N_w − 1 leaves: the interval [τ_{g−N_w−1}, τ_{g−N_w}] moves
@@ -24,11 +24,11 @@ class QuadratureClock {
   // One time step Δt of the particle integrator: k → k + 1.
   void advance();
 
-  std::int64_t step() const { return step_; }                 // k
+  std::int64_t step() const { return step_; }                  // k
   std::int64_t newest_point() const { return newest_point_; }  // g
   std::int64_t oldest_point() const { return newest_point_ - intervals_; }
-  int intervals() const { return intervals_; }                // n
-  double phi() const { return phi_; }                         // φ (1 at k = 0)
+  int intervals() const { return intervals_; }                             // n
+  double phi() const { return phi_; }                                      // φ (1 at k = 0)
   double window_length_in_steps() const { return intervals_ - 1 + phi_; }  // (n − 1 + φ), in h
   // True when, at this step, the interval [τ_{g−N_w−1}, τ_{g−N_w}] left the window.
   bool interval_left_window() const { return interval_left_; }

@@ -74,7 +74,8 @@ void window_weights(int order, int intervals, double phi, std::span<double> mu,
       const double u_offset = 0.5 * (1.0 + rule.nodes[k]) * u_width;  // u − u_low
       const double u = u_low + u_offset;
       const double from_low = u_offset * (u + u_low);  // s − s_{i+1} = u² − u_low²
-      const double weight = rule.weights[k] * 0.5 * u_width * 2.0;  // du measure × (2 du from ds/√s)
+      const double weight =
+          rule.weights[k] * 0.5 * u_width * 2.0;  // du measure × (2 du from ds/√s)
       for (int a = first; a <= first + order; ++a) {
         double basis = 1.0;
         for (int b = first; b <= first + order; ++b) {

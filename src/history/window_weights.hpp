@@ -43,8 +43,7 @@ enum class StencilRule {
 };
 
 // Stencil start o_i of interval i ∈ [0, n) for order p ≤ n (thesis App. B, Eq. B.7 corrected).
-int stencil_start(int order, int intervals, int interval,
-                  StencilRule rule = StencilRule::nearest);
+int stencil_start(int order, int intervals, int interval, StencilRule rule = StencilRule::nearest);
 
 // μ_0 … μ_n (dimensionless: multiply by √h) for order p, n intervals, last step φh.
 void window_weights(int order, int intervals, double phi, std::span<double> mu,

@@ -31,9 +31,8 @@ void write_atomically(const std::filesystem::path& path,
   std::filesystem::rename(temporary, path, error);
   if (error) {
     std::filesystem::remove(temporary);
-    throw std::runtime_error(
-        fmt::format("cannot rename {} to {}: {}", temporary.string(), path.string(),
-                    error.message()));
+    throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", temporary.string(),
+                                         path.string(), error.message()));
   }
 }
 

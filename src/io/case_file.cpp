@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <toml++/toml.h>
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -10,7 +11,6 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "core/error.hpp"
 
@@ -177,20 +177,28 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 // ---------------------------------------------------------------------------------------------
 bool NumberRule::accepts(double x) const {
   switch (kind) {
-    case Kind::any: return true;
-    case Kind::positive: return x > 0;
-    case Kind::non_negative: return x >= 0;
-    case Kind::range: return x >= min && x <= max;
+    case Kind::any:
+      return true;
+    case Kind::positive:
+      return x > 0;
+    case Kind::non_negative:
+      return x >= 0;
+    case Kind::range:
+      return x >= min && x <= max;
   }
   return false;
 }
 
 std::string NumberRule::describe() const {
   switch (kind) {
-    case Kind::any: return "a finite number";
-    case Kind::positive: return "a positive number";
-    case Kind::non_negative: return "a number >= 0";
-    case Kind::range: return fmt::format("a number between {} and {}", min, max);
+    case Kind::any:
+      return "a finite number";
+    case Kind::positive:
+      return "a positive number";
+    case Kind::non_negative:
+      return "a number >= 0";
+    case Kind::range:
+      return fmt::format("a number between {} and {}", min, max);
   }
   return "a number";
 }
@@ -249,9 +257,9 @@ CaseFile CaseFile::parse(std::string_view text, std::string source_name,
     }
     const toml::node* value = parsed.get("value");
     if (segments.back().index) {
-      const toml::array* array =
-          parent->get(segments.back().name) ? parent->get(segments.back().name)->as_array()
-                                            : nullptr;
+      const toml::array* array = parent->get(segments.back().name)
+                                     ? parent->get(segments.back().name)->as_array()
+                                     : nullptr;
       if (!array || *segments.back().index >= array->size()) {
         throw InputError(option, fmt::format("cannot set '{}': no such array element", key));
       }
@@ -316,7 +324,9 @@ void CaseFile::fail_value(std::string_view key, const std::string& got,
   throw InputError(where(key), fmt::format("'{}' = {}: expected {}", key, got, expected));
 }
 
-void CaseFile::mark_used(std::string_view key) { used_.emplace(key); }
+void CaseFile::mark_used(std::string_view key) {
+  used_.emplace(key);
+}
 
 void CaseFile::fail_missing(std::string_view key, const std::string& expected) const {
   // A required key is often missing because it is misspelt: point at a close sibling.
@@ -334,7 +344,8 @@ void CaseFile::fail_missing(std::string_view key, const std::string& expected) c
                                    found, key, key, expected));
     }
   }
-  throw InputError(source_name_, fmt::format("missing required key '{}': expected {}", key, expected));
+  throw InputError(source_name_,
+                   fmt::format("missing required key '{}': expected {}", key, expected));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -348,8 +359,7 @@ double number_of(const toml::node& node) {
 double CaseFile::number(std::string_view key, const NumberRule& rule, std::string_view unit) {
   queried_.emplace(key);
   if (!find_node(impl_->root, key)) {
-    fail_missing(key, fmt::format("{}",
-                                 with_unit(rule.describe(), unit)));
+    fail_missing(key, fmt::format("{}", with_unit(rule.describe(), unit)));
   }
   return *optional_number(key, rule, unit);
 }
@@ -596,8 +606,8 @@ void CaseFile::reject_unknown_keys() const {
   };
   auto walk = [&](auto&& self, const toml::table& table, const std::string& prefix) -> void {
     for (const auto& [name, node] : table) {
-      const std::string path = prefix.empty() ? std::string(name.str())
-                                              : prefix + "." + std::string(name.str());
+      const std::string path =
+          prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
       if (accepted(path) || used_.contains(path)) continue;
       if (const toml::table* sub = node.as_table()) {
         if (sub->empty()) {

@@ -116,8 +116,8 @@ class CaseFile {
   std::filesystem::path directory_;
   std::unique_ptr<Impl> impl_;
   std::map<std::string, std::string, std::less<>> overrides_;  // key -> "--set key=value"
-  std::set<std::string, std::less<>> used_;                     // keys read that were present
-  std::set<std::string, std::less<>> queried_;                  // every key asked for
+  std::set<std::string, std::less<>> used_;                    // keys read that were present
+  std::set<std::string, std::less<>> queried_;                 // every key asked for
   std::vector<std::string> accepted_prefixes_;
 };
 

@@ -17,7 +17,8 @@ void write_all(int fd, std::string_view data, const std::filesystem::path& path)
     const ssize_t written = ::write(fd, data.data(), data.size());
     if (written < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error(fmt::format("cannot write {}: {}", path.string(), std::strerror(errno)));
+      throw std::runtime_error(
+          fmt::format("cannot write {}: {}", path.string(), std::strerror(errno)));
     }
     data.remove_prefix(static_cast<std::size_t>(written));
   }
@@ -27,7 +28,8 @@ void write_all(int fd, std::string_view data, const std::filesystem::path& path)
 CsvSeries::CsvSeries(std::filesystem::path path, std::string_view header) : path_(std::move(path)) {
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) {
-    throw std::runtime_error(fmt::format("cannot create {}: {}", path_.string(), std::strerror(errno)));
+    throw std::runtime_error(
+        fmt::format("cannot create {}: {}", path_.string(), std::strerror(errno)));
   }
   write_all(fd_, std::string(header) + "\n", path_);
 }

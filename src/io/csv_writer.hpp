@@ -3,7 +3,8 @@
 //
 // Rows are collected for one output step and appended with a single write(2) on a file opened
 // with O_APPEND, so the file on disk always ends with complete rows of complete output steps
-// (a killed run leaves a readable file). Numbers are written in the shortest form that reads back exactly.
+// (a killed run leaves a readable file). Numbers are written in the shortest form that reads back
+// exactly.
 #include <filesystem>
 #include <string>
 #include <string_view>

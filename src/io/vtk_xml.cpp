@@ -29,7 +29,8 @@ std::size_t byte_size(const DataArray& a) {
 }
 
 const char* bytes_of(const DataArray& a) {
-  return std::visit([](const auto& v) { return reinterpret_cast<const char*>(v.data()); }, a.values);
+  return std::visit([](const auto& v) { return reinterpret_cast<const char*>(v.data()); },
+                    a.values);
 }
 
 // Collects the XML header lines and the appended binary blocks of one file.
@@ -164,8 +165,8 @@ VtkFileContents read_vtk_xml(const std::filesystem::path& path) {
   const std::size_t piece = header.find("<Piece");
   const std::string piece_tag = header.substr(piece, header.find('>', piece) - piece);
   contents.point_count = std::stoul(attribute(piece_tag, "NumberOfPoints"));
-  const std::string cells = attribute(piece_tag, contents.type == "PolyData" ? "NumberOfVerts"
-                                                                              : "NumberOfCells");
+  const std::string cells =
+      attribute(piece_tag, contents.type == "PolyData" ? "NumberOfVerts" : "NumberOfCells");
   contents.cell_count = cells.empty() ? 0 : std::stoul(cells);
 
   enum class Section { none, point_data, cell_data, points, other } section = Section::none;
@@ -176,11 +177,16 @@ VtkFileContents read_vtk_xml(const std::filesystem::path& path) {
     const std::size_t close = header.find('>', open);
     const std::string tag = header.substr(open, close - open + 1);
     position = open;
-    if (tag.starts_with("<PointData")) section = Section::point_data;
-    else if (tag.starts_with("<CellData")) section = Section::cell_data;
-    else if (tag.starts_with("<Points")) section = Section::points;
-    else if (tag.starts_with("<Verts") || tag.starts_with("<Cells")) section = Section::other;
-    else if (tag.starts_with("</")) section = Section::none;
+    if (tag.starts_with("<PointData"))
+      section = Section::point_data;
+    else if (tag.starts_with("<CellData"))
+      section = Section::cell_data;
+    else if (tag.starts_with("<Points"))
+      section = Section::points;
+    else if (tag.starts_with("<Verts") || tag.starts_with("<Cells"))
+      section = Section::other;
+    else if (tag.starts_with("</"))
+      section = Section::none;
     if (!tag.starts_with("<DataArray")) continue;
 
     DataArray a;
@@ -212,10 +218,18 @@ VtkFileContents read_vtk_xml(const std::filesystem::path& path) {
       throw std::runtime_error(path.string() + ": unsupported array type " + type);
     }
     switch (section) {
-      case Section::point_data: contents.point_data.push_back(std::move(a)); break;
-      case Section::cell_data: contents.cell_data.push_back(std::move(a)); break;
-      case Section::points: contents.points = std::get<std::vector<double>>(a.values); break;
-      default: contents.other_arrays.push_back(std::move(a)); break;
+      case Section::point_data:
+        contents.point_data.push_back(std::move(a));
+        break;
+      case Section::cell_data:
+        contents.cell_data.push_back(std::move(a));
+        break;
+      case Section::points:
+        contents.points = std::get<std::vector<double>>(a.values);
+        break;
+      default:
+        contents.other_arrays.push_back(std::move(a));
+        break;
     }
   }
   return contents;

@@ -31,10 +31,10 @@ struct PolyData {
 enum class CellType : std::uint8_t { triangle = 5, tetrahedron = 10, line = 3, vertex = 1 };
 
 struct UnstructuredGrid {
-  std::vector<double> points;                // x, y, z per point
-  std::vector<std::int64_t> connectivity;    // point indices, cell after cell
-  std::vector<std::int64_t> offsets;         // end of each cell in `connectivity`
-  std::vector<std::uint8_t> types;           // CellType per cell
+  std::vector<double> points;              // x, y, z per point
+  std::vector<std::int64_t> connectivity;  // point indices, cell after cell
+  std::vector<std::int64_t> offsets;       // end of each cell in `connectivity`
+  std::vector<std::uint8_t> types;         // CellType per cell
   std::vector<DataArray> point_data;
   std::vector<DataArray> cell_data;
 };

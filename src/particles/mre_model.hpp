@@ -11,21 +11,21 @@
 namespace riley::particles {
 
 struct FluidProperties {
-  double density = 1000;               // ρ_f (kg/m³)
-  double kinematic_viscosity = 1e-6;   // ν (m²/s)
+  double density = 1000;                                                      // ρ_f (kg/m³)
+  double kinematic_viscosity = 1e-6;                                          // ν (m²/s)
   double dynamic_viscosity() const { return density * kinematic_viscosity; }  // μ = ρ_f ν
 };
 
 struct ForceModel {
-  Vec3 gravity{0, 0, -9.81};   // g (m/s²)
-  bool buoyancy = true;        // F_W = (m_p − m_f) g; without buoyancy m_p g
+  Vec3 gravity{0, 0, -9.81};  // g (m/s²)
+  bool buoyancy = true;       // F_W = (m_p − m_f) g; without buoyancy m_p g
   DragLaw drag = DragLaw::stokes;
   bool undisturbed_flow = true;  // F_U = m_f Du/Dt (pressure gradient and viscous stress)
   bool added_mass = true;        // F_A = ½ m_f (Du/Dt − dv/dt), Auton et al. (1988) form
   ShearLiftLaw shear_lift = ShearLiftLaw::none;
   SpinLiftLaw spin_lift = SpinLiftLaw::none;
   TorqueLaw torque = TorqueLaw::none;  // hydrodynamic torque; other than none tracks rotation
-  bool faxen = false;   // Faxén corrections a²Δu/6 (drag, history) and a²Δu/10 (added mass)
+  bool faxen = false;     // Faxén corrections a²Δu/6 (drag, history) and a²Δu/10 (added mass)
   double sphericity = 1;  // for the drag laws that take it (ganser, chien)
 };
 

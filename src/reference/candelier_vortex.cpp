@@ -19,12 +19,15 @@ SphereInFluid sphere_of(const CandelierParameters& p) {
 MaxeyRileyCoefficients checked_coefficients(const CandelierParameters& p, BassetHistory history) {
   if (!std::isfinite(p.rotation_rate) || !std::isfinite(p.axial_gravity) ||
       !p.initial_position.allFinite() || (p.initial_velocity && !p.initial_velocity->allFinite())) {
-    throw core::InputError(where, "rotation rate, gravity, initial position and velocity must be finite");
+    throw core::InputError(where,
+                           "rotation rate, gravity, initial position and velocity must be finite");
   }
   return maxey_riley_coefficients(sphere_of(p), history, where);
 }
 
-Complex planar(const Vec3& v) { return {v.x(), v.y()}; }
+Complex planar(const Vec3& v) {
+  return {v.x(), v.y()};
+}
 
 // The axial motion is rectilinear settling (or an impulsive start) along e_z.
 SettlingParameters axial_settling(const CandelierParameters& p) {
@@ -83,9 +86,15 @@ CandelierSolution::CandelierSolution(const CandelierParameters& parameters, Bass
   }
 }
 
-Complex CandelierSolution::planar_position(double t) const { return position_.inverse(t); }
-Complex CandelierSolution::planar_velocity(double t) const { return velocity_.inverse(t); }
-Complex CandelierSolution::planar_acceleration(double t) const { return acceleration_.inverse(t); }
+Complex CandelierSolution::planar_position(double t) const {
+  return position_.inverse(t);
+}
+Complex CandelierSolution::planar_velocity(double t) const {
+  return velocity_.inverse(t);
+}
+Complex CandelierSolution::planar_acceleration(double t) const {
+  return acceleration_.inverse(t);
+}
 
 Vec3 CandelierSolution::position(double t) const {
   const Complex Z = planar_position(t);
@@ -121,7 +130,8 @@ Complex candelier_position_without_history_closed_form(const CandelierParameters
   const Complex c0 = 1.5 * c.fluid_mass * omega * omega - I * omega * k;
   const Complex discriminant = std::sqrt(k * k - 4.0 * M * c0);
   // Numerically stable pair: s1 = (−k − sign·√D)/(2M), s2 = c0/(M s1).
-  const Complex sum = -k - (std::real(std::conj(Complex(k)) * discriminant) >= 0.0 ? discriminant : -discriminant);
+  const Complex sum =
+      -k - (std::real(std::conj(Complex(k)) * discriminant) >= 0.0 ? discriminant : -discriminant);
   const Complex s1 = sum / (2.0 * M);
   const Complex s2 = c0 / (M * s1);
   const auto amplitude = [&](Complex si, Complex sj) {

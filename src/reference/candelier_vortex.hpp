@@ -33,15 +33,15 @@ namespace riley::reference {
 // Defaults: the Riley example (examples/candelier), the parameters of Daitche (2013) and thesis
 // §3.6.2: density ratio R = 2ρ_f/(ρ_f + 2ρ_p) = 1/2, a²Ω/ν = 0.9 (a = √1.8e-4 m to 6 digits).
 struct CandelierParameters {
-  double radius = 0.0134164;         // a (m)
-  double particle_density = 1500.0;  // ρ_p (kg/m³)
-  double fluid_density = 1000.0;     // ρ_f (kg/m³)
-  double kinematic_viscosity = 2e-4; // ν (m²/s)
-  double rotation_rate = 1.0;        // Ω (rad/s); u = Ω e_z × x
+  double radius = 0.0134164;          // a (m)
+  double particle_density = 1500.0;   // ρ_p (kg/m³)
+  double fluid_density = 1000.0;      // ρ_f (kg/m³)
+  double kinematic_viscosity = 2e-4;  // ν (m²/s)
+  double rotation_rate = 1.0;         // Ω (rad/s); u = Ω e_z × x
   Vec3 initial_position{1.0, 0.0, 0.0};
   // v(0); unset: the fluid velocity at x0 (released with the fluid, as in Daitche 2013).
   std::optional<Vec3> initial_velocity;
-  double axial_gravity = 0.0;        // g_z (m/s²), gravity along the rotation axis
+  double axial_gravity = 0.0;  // g_z (m/s²), gravity along the rotation axis
 };
 
 class CandelierSolution {
@@ -59,7 +59,8 @@ class CandelierSolution {
   // Distance from the rotation axis, r = |Z|.
   double distance_from_axis(double t) const { return std::abs(planar_position(t)); }
 
-  // λ = q*², the exponent of the long-time spiral Z(t) ≈ A exp(λ t); Re λ is the radial growth rate.
+  // λ = q*², the exponent of the long-time spiral Z(t) ≈ A exp(λ t); Re λ is the radial growth
+  // rate.
   std::complex<double> growth_exponent() const { return growth_exponent_; }
   // A = 2 N(q*)/P'(q*) q*, the amplitude of that spiral.
   std::complex<double> asymptotic_amplitude() const { return asymptotic_amplitude_; }

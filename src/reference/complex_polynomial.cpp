@@ -116,7 +116,8 @@ std::vector<Complex> ComplexPolynomial::roots() const {
       const LongComplex step = ratio / (1.0L - ratio * repulsion);
       if (!std::isfinite(step.real()) || !std::isfinite(step.imag())) continue;
       z[i] -= step;
-      if (std::abs(step) > tolerance * std::max(std::abs(z[i]), radius * tolerance)) converged = false;
+      if (std::abs(step) > tolerance * std::max(std::abs(z[i]), radius * tolerance))
+        converged = false;
     }
   }
   std::vector<Complex> result;

@@ -16,7 +16,8 @@ double de_hoog_inverse(const LaplaceTransform& transform, double t, const DeHoog
   const int samples = 2 * M + 1;
   const long double time = t;
   const long double T = options.period_factor * time;
-  const long double gamma = options.abscissa - std::log(static_cast<long double>(options.tolerance)) / (2.0L * T);
+  const long double gamma =
+      options.abscissa - std::log(static_cast<long double>(options.tolerance)) / (2.0L * T);
   const long double pi = std::numbers::pi_v<long double>;
 
   // Power-series coefficients a_k = F(γ + ikπ/T), a_0 halved.

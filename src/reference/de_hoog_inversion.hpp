@@ -27,7 +27,8 @@ struct DeHoogOptions {
 };
 
 // f(t) for a real-valued f (F(conj s) = conj F(s)), t > 0.
-double de_hoog_inverse(const LaplaceTransform& transform, double t, const DeHoogOptions& options = {});
+double de_hoog_inverse(const LaplaceTransform& transform, double t,
+                       const DeHoogOptions& options = {});
 
 // f(t) for a complex-valued f (inverts the transforms of the real and imaginary parts).
 std::complex<double> de_hoog_inverse_complex(const LaplaceTransform& transform, double t,

@@ -79,6 +79,8 @@ Complex faddeeva_w(Complex z) {
   return 2.0 * std::exp(-z * z) - faddeeva_upper(-z);
 }
 
-Complex erfcx(Complex z) { return faddeeva_w(Complex(-z.imag(), z.real())); }
+Complex erfcx(Complex z) {
+  return faddeeva_w(Complex(-z.imag(), z.real()));
+}
 
 }  // namespace riley::reference

@@ -20,10 +20,18 @@ FresnelIntegrals fresnel_series(double x, double theta) {
   for (int k = 0; k < 60; ++k) {
     const double contribution = term / (2.0 * k + 1.0);
     switch (k % 4) {  // i^k = 1, i, −1, −i
-      case 0: c += contribution; break;
-      case 1: s += contribution; break;
-      case 2: c -= contribution; break;
-      default: s -= contribution; break;
+      case 0:
+        c += contribution;
+        break;
+      case 1:
+        s += contribution;
+        break;
+      case 2:
+        c -= contribution;
+        break;
+      default:
+        s -= contribution;
+        break;
     }
     if (contribution < kEpsilon * 1e-2 * (std::abs(c) + std::abs(s))) {
       break;

@@ -39,9 +39,7 @@ ComplexPolynomial forced_numerator(const MaxeyRileyCoefficients& c, double omega
   const double cos_phi = std::cos(phase), sin_phi = std::sin(phase);
   const double b = c.history_sqrt_s, k = c.drag;
   return ComplexPolynomial{k * omega * cos_phi - added * omega * omega * sin_phi,
-                           b * omega * cos_phi,
-                           added * omega * cos_phi + k * sin_phi,
-                           b * sin_phi};
+                           b * omega * cos_phi, added * omega * cos_phi + k * sin_phi, b * sin_phi};
 }
 
 }  // namespace
@@ -56,8 +54,9 @@ OscillatingFlowSolution::OscillatingFlowSolution(const OscillatingFlowParameters
       coefficients_(checked_coefficients(parameters, history)),
       release_velocity_(characteristic_polynomial(coefficients_),
                         {ComplexPolynomial{Complex(coefficients_.effective_mass)}}),
-      flow_velocity_(forced_denominator(coefficients_, parameters.angular_frequency),
-                     {forced_numerator(coefficients_, parameters.angular_frequency, parameters.phase)}),
+      flow_velocity_(
+          forced_denominator(coefficients_, parameters.angular_frequency),
+          {forced_numerator(coefficients_, parameters.angular_frequency, parameters.phase)}),
       release_displacement_(release_velocity_.antiderivative()),
       flow_displacement_(flow_velocity_.antiderivative()),
       release_acceleration_(release_velocity_.derivative()),

@@ -7,7 +7,8 @@
 // Here Du/Dt = du/dt (uniform flow) and the Maxey–Riley equation (sphere_in_fluid.hpp) is
 //   M dv/dt = (3/2) m_f du/dt + k (u − v) + C_B d/dt ∫_0^t (u − v)/√(t−τ) dτ.
 // With û = U (ω cos φ + s sin φ)/(s² + ω²) and L{du/dt} = s û − U sin φ, q = √s,
-//   v̂ = [M v0 − (3/2) m_f U sin φ]/Q(q) + U [(3/2) m_f q² + b q + k] (ω cos φ + q² sin φ)/(Q(q)(q⁴ + ω²)),
+//   v̂ = [M v0 − (3/2) m_f U sin φ]/Q(q) + U [(3/2) m_f q² + b q + k] (ω cos φ + q² sin φ)/(Q(q)(q⁴
+//   + ω²)),
 // Q(q) = M q² + b q + k. The roots of q⁴ + ω² with Re q > 0, q = √ω e^{±iπ/4}, are the poles
 // s = ±iω of the forcing; they give the periodic steady state
 //   v_∞(t) = U Im[ H(iω) e^{i(ωt + φ)} ],   H(s) = ((3/2) m_f s + b √s + k)/(M s + b √s + k),

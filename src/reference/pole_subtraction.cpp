@@ -43,7 +43,8 @@ LaplaceTransform without_poles(LaplaceTransform transform, std::vector<SimplePol
 
 std::complex<double> pole_contribution(const std::vector<SimplePole>& poles, double t) {
   LongComplex value = 0.0L;
-  for (const auto& pole : poles) value += pole.residue * std::exp(pole.location * static_cast<long double>(t));
+  for (const auto& pole : poles)
+    value += pole.residue * std::exp(pole.location * static_cast<long double>(t));
   return {static_cast<double>(value.real()), static_cast<double>(value.imag())};
 }
 

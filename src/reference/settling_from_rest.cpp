@@ -21,8 +21,8 @@ ComplexPolynomial characteristic_polynomial(const MaxeyRileyCoefficients& c) {
 SettlingSolution::SettlingSolution(const SettlingParameters& parameters, BassetHistory history)
     : parameters_(parameters),
       coefficients_(maxey_riley_coefficients(sphere_of(parameters), history, where)),
-      terminal_velocity_((coefficients_.particle_mass - coefficients_.fluid_mass) / coefficients_.drag *
-                         parameters.gravity),
+      terminal_velocity_((coefficients_.particle_mass - coefficients_.fluid_mass) /
+                         coefficients_.drag * parameters.gravity),
       impulse_velocity_(characteristic_polynomial(coefficients_),
                         {ComplexPolynomial{{coefficients_.effective_mass, 0.0}}}),
       gravity_velocity_(characteristic_polynomial(coefficients_),

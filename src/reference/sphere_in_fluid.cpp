@@ -1,7 +1,7 @@
 #include "reference/sphere_in_fluid.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <numbers>
 
 #include "core/error.hpp"
@@ -11,7 +11,8 @@ namespace {
 
 void require_positive(double value, const char* name, const char* where) {
   if (!(value > 0.0) || !std::isfinite(value)) {
-    throw core::InputError(where, fmt::format("{} must be a positive finite number, got {}", name, value));
+    throw core::InputError(where,
+                           fmt::format("{} must be a positive finite number, got {}", name, value));
   }
 }
 

@@ -21,12 +21,12 @@ namespace detail {
 // (odd and even n); consecutive terms of each have the ratio x² / (n/2 + 1).
 Complex remainder_series(Complex x, int m) {
   const Complex x2 = x * x;
-  Complex odd_term = 1.0 / std::tgamma(m + 0.5);                  // n = 2m − 1
+  Complex odd_term = 1.0 / std::tgamma(m + 0.5);                      // n = 2m − 1
   Complex even_term = x / std::tgamma(static_cast<double>(m) + 1.0);  // n = 2m
   Complex sum = odd_term + even_term;
   for (int n = 2 * m - 1; n < 400; n += 2) {
-    odd_term *= x2 / (0.5 * (n + 2));       // n → n + 2: divide by Γ-ratio (n+2)/2
-    even_term *= x2 / (0.5 * (n + 3));      // n + 1 → n + 3
+    odd_term *= x2 / (0.5 * (n + 2));   // n → n + 2: divide by Γ-ratio (n+2)/2
+    even_term *= x2 / (0.5 * (n + 3));  // n + 1 → n + 3
     sum += odd_term + even_term;
     if (std::abs(odd_term) + std::abs(even_term) <=
         std::numeric_limits<double>::epsilon() * 0.25 * std::abs(sum)) {
@@ -50,7 +50,9 @@ Complex remainder_closed(Complex x, int m) {
 
 }  // namespace detail
 
-Complex exp_erfc(Complex alpha, double t) { return erfcx(-alpha * std::sqrt(t)); }
+Complex exp_erfc(Complex alpha, double t) {
+  return erfcx(-alpha * std::sqrt(t));
+}
 
 Complex sqrt_pole_inverse(Complex alpha, double t, int inverse_s_power) {
   if (inverse_s_power < 0) throw std::invalid_argument("sqrt_pole_inverse: m must be ≥ 0");
@@ -59,8 +61,8 @@ Complex sqrt_pole_inverse(Complex alpha, double t, int inverse_s_power) {
   const int m = inverse_s_power;
   const double root_t = std::sqrt(t);
   const Complex x = alpha * root_t;
-  const Complex g =
-      std::abs(x) <= series_radius ? detail::remainder_series(x, m) : detail::remainder_closed(x, m);
+  const Complex g = std::abs(x) <= series_radius ? detail::remainder_series(x, m)
+                                                 : detail::remainder_closed(x, m);
   return std::pow(root_t, 2 * m - 1) * g;
 }
 

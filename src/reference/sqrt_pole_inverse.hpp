@@ -4,7 +4,8 @@
 //
 //   L^{-1}{ 1/(√s − α) }        = 1/√(π t) + α E(α, t),       E(α, t) = exp(α² t) erfc(−α √t)
 //   L^{-1}{ s^(−m)/(√s − α) }   = t^(m − 1/2) Σ_{n ≥ 2m−1} (α √t)^(n − 2m + 1) / Γ(n/2 + 1)
-//                               = α^(1 − 2m) [E(α, t) − Σ_{n=0}^{2m−2} (α √t)^n / Γ(n/2 + 1)],  m ≥ 1
+//                               = α^(1 − 2m) [E(α, t) − Σ_{n=0}^{2m−2} (α √t)^n / Γ(n/2 + 1)],  m ≥
+//                               1
 //
 // The first pair is standard (Abramowitz & Stegun, table 29.3, with a → −α); the others follow by
 // integrating in t (division by s), using E(α, t) = Σ_{n≥0} (α √t)^n / Γ(n/2 + 1). These are the

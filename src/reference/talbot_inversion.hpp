@@ -23,7 +23,8 @@ struct TalbotOptions {
 };
 
 // f(t) for a real-valued f (F(conj s) = conj F(s)), t > 0.
-double talbot_inverse(const LaplaceTransform& transform, double t, const TalbotOptions& options = {});
+double talbot_inverse(const LaplaceTransform& transform, double t,
+                      const TalbotOptions& options = {});
 
 // f(t) for a complex-valued f: the whole contour −π < θ < π is summed.
 std::complex<double> talbot_inverse_complex(const LaplaceTransform& transform, double t,

@@ -18,8 +18,8 @@ SlipEstimate estimate_slip(const Input& in, double rho, double stokes) {
   if (in.terminal_velocity) {
     s.settling = *in.terminal_velocity;
   } else if (in.gravity > 0) {
-    s.settling = stokes_settling_velocity(rho, in.gravity, in.particle.radius,
-                                          in.fluid.kinematic_viscosity);
+    s.settling =
+        stokes_settling_velocity(rho, in.gravity, in.particle.radius, in.fluid.kinematic_viscosity);
   }
   if (in.slip_velocity) {
     s.used = *in.slip_velocity;
@@ -91,8 +91,8 @@ CaseNumbers compute_case_numbers(const Input& in) {
   n.integral_length = in.flow.integral_length.value_or(L);
   n.integral_stokes = stokes_number(n.response_time, in.flow.integral_time.value_or(T));
   if (n.solid_fraction) {
-    const double settling = settling_collision_stokes_number(
-        in.gravity, a, nu, *n.solid_fraction, n.rho, in.particle.size_spread);
+    const double settling = settling_collision_stokes_number(in.gravity, a, nu, *n.solid_fraction,
+                                                             n.rho, in.particle.size_spread);
     const double turbulent = turbulent_collision_stokes_number(
         *n.solid_fraction, n.stokes, n.integral_stokes, n.integral_length, a);
     n.collision_stokes = collision_stokes_number(settling, turbulent);

@@ -9,9 +9,12 @@ namespace riley::validity {
 
 std::string_view regime_name(Regime regime) {
   switch (regime) {
-    case Regime::tracer: return "tracer";
-    case Regime::ballistic: return "ballistic";
-    case Regime::nearly_neutrally_buoyant: return "nearly_neutrally_buoyant";
+    case Regime::tracer:
+      return "tracer";
+    case Regime::ballistic:
+      return "ballistic";
+    case Regime::nearly_neutrally_buoyant:
+      return "nearly_neutrally_buoyant";
   }
   return "?";
 }
@@ -24,26 +27,40 @@ Regime choose_regime(double rho, double stokes) {
 
 std::string_view force_name(Force force) {
   switch (force) {
-    case Force::drag: return "drag";
-    case Force::undisturbed_flow: return "undisturbed_flow";
-    case Force::added_mass: return "added_mass";
-    case Force::history: return "history";
-    case Force::shear_lift: return "shear_lift";
-    case Force::spin_lift: return "spin_lift";
-    case Force::faxen: return "faxen";
+    case Force::drag:
+      return "drag";
+    case Force::undisturbed_flow:
+      return "undisturbed_flow";
+    case Force::added_mass:
+      return "added_mass";
+    case Force::history:
+      return "history";
+    case Force::shear_lift:
+      return "shear_lift";
+    case Force::spin_lift:
+      return "spin_lift";
+    case Force::faxen:
+      return "faxen";
   }
   return "?";
 }
 
 std::string_view force_symbol(Force force) {
   switch (force) {
-    case Force::drag: return "F_D";
-    case Force::undisturbed_flow: return "F_U";
-    case Force::added_mass: return "F_A";
-    case Force::history: return "F_H";
-    case Force::shear_lift: return "F_L";
-    case Force::spin_lift: return "F_LR";
-    case Force::faxen: return "Faxen";
+    case Force::drag:
+      return "F_D";
+    case Force::undisturbed_flow:
+      return "F_U";
+    case Force::added_mass:
+      return "F_A";
+    case Force::history:
+      return "F_H";
+    case Force::shear_lift:
+      return "F_L";
+    case Force::spin_lift:
+      return "F_LR";
+    case Force::faxen:
+      return "Faxen";
   }
   return "?";
 }
@@ -99,7 +116,9 @@ double shear_lift_to_drag(double shear_reynolds) {
   return 6.45 / (6.0 * std::numbers::pi) * std::sqrt(shear_reynolds);
 }
 
-double spin_lift_to_drag(double rotation_reynolds) { return rotation_reynolds / 6.0; }
+double spin_lift_to_drag(double rotation_reynolds) {
+  return rotation_reynolds / 6.0;
+}
 
 FaxenEstimate faxen_importance(double radius, double velocity, double length, double slip,
                                double taylor_microscale) {

@@ -8,9 +8,9 @@
 namespace riley::validity {
 
 struct ParticleParameters {
-  double radius = 0;                    // a (m)
-  double density = 0;                   // ρ_p (kg/m³)
-  std::optional<double> count;          // N, number of particles in the domain
+  double radius = 0;            // a (m)
+  double density = 0;           // ρ_p (kg/m³)
+  std::optional<double> count;  // N, number of particles in the domain
   // ε of thesis Eq. (2.55): range of diameters over the mean diameter (0: monodisperse).
   double size_spread = 0;
   // ε_p of thesis Eq. (2.26): amplitude of the deviation from a sphere, r/a = 1 + ε_p f(θ, φ).
@@ -18,9 +18,9 @@ struct ParticleParameters {
 };
 
 struct FluidParameters {
-  double density = 0;              // ρ_f (kg/m³)
-  double kinematic_viscosity = 0;  // ν (m²/s)
-  bool is_gas = false;             // rarefaction (Kn) criteria apply only to gases
+  double density = 0;                    // ρ_f (kg/m³)
+  double kinematic_viscosity = 0;        // ν (m²/s)
+  bool is_gas = false;                   // rarefaction (Kn) criteria apply only to gases
   std::optional<double> temperature;     // θ (K) for Brownian motion; room temperature if absent
   std::optional<double> mean_free_path;  // λ (m) of a gas (thesis Eq. 2.60)
   double dynamic_viscosity() const { return density * kinematic_viscosity; }
@@ -35,10 +35,10 @@ struct FlowScales {
   double time = 0;      // T (s)
   std::string source;   // where they come from, e.g. "flow cellular" or "[validity]"
   // Optional finer scales (turbulence); each defaults to the single-scale flow's L or T.
-  std::optional<double> kolmogorov_length;     // η (m), thesis Eq. (2.43)–(2.48)
-  std::optional<double> taylor_microscale;     // λ_T (m), thesis Eq. (2.110)
-  std::optional<double> integral_length;       // Λ_⊥ (m), thesis Eq. (2.57)–(2.58)
-  std::optional<double> integral_time;         // eddy turnover time T_Λ (s), Eq. (2.57)
+  std::optional<double> kolmogorov_length;  // η (m), thesis Eq. (2.43)–(2.48)
+  std::optional<double> taylor_microscale;  // λ_T (m), thesis Eq. (2.110)
+  std::optional<double> integral_length;    // Λ_⊥ (m), thesis Eq. (2.57)–(2.58)
+  std::optional<double> integral_time;      // eddy turnover time T_Λ (s), Eq. (2.57)
 };
 
 // The drag law of the case: Stokes drag (the MRE's) or an empirical finite-Re correlation
@@ -62,7 +62,7 @@ struct ForceSelection {
   std::string shear_lift_name = "none";
   SpinLiftModel spin_lift = SpinLiftModel::none;
   std::string spin_lift_name = "none";
-  bool faxen = false;                     // Faxén corrections a²∇²u/6 and a²∇²u/10
+  bool faxen = false;  // Faxén corrections a²∇²u/6 and a²∇²u/10
 };
 
 struct Input {

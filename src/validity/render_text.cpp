@@ -26,36 +26,52 @@ std::string number(double x) {
   return text;
 }
 
-std::string number(const std::optional<double>& x) { return x ? number(*x) : "-"; }
+std::string number(const std::optional<double>& x) {
+  return x ? number(*x) : "-";
+}
 
 std::string status_text(Status s) {
   switch (s) {
-    case Status::holds: return "holds";
-    case Status::fails: return "FAILS";
-    case Status::unknown: return "unknown";
-    case Status::not_applicable: return "n/a";
+    case Status::holds:
+      return "holds";
+    case Status::fails:
+      return "FAILS";
+    case Status::unknown:
+      return "unknown";
+    case Status::not_applicable:
+      return "n/a";
   }
   return "?";
 }
 
 std::string_view force_label(Force f) {
   switch (f) {
-    case Force::drag: return "drag";
-    case Force::undisturbed_flow: return "undisturbed flow";
-    case Force::added_mass: return "added mass";
-    case Force::history: return "history";
-    case Force::shear_lift: return "shear lift";
-    case Force::spin_lift: return "spin lift";
-    case Force::faxen: return "Faxen terms";
+    case Force::drag:
+      return "drag";
+    case Force::undisturbed_flow:
+      return "undisturbed flow";
+    case Force::added_mass:
+      return "added mass";
+    case Force::history:
+      return "history";
+    case Force::shear_lift:
+      return "shear lift";
+    case Force::spin_lift:
+      return "spin lift";
+    case Force::faxen:
+      return "Faxen terms";
   }
   return "?";
 }
 
 std::string_view regime_label(Regime r) {
   switch (r) {
-    case Regime::tracer: return "tracer particle";
-    case Regime::ballistic: return "ballistic";
-    case Regime::nearly_neutrally_buoyant: return "nearly neutrally buoyant";
+    case Regime::tracer:
+      return "tracer particle";
+    case Regime::ballistic:
+      return "ballistic";
+    case Regime::nearly_neutrally_buoyant:
+      return "nearly neutrally buoyant";
   }
   return "?";
 }
@@ -130,13 +146,12 @@ void append_forces(std::string& out, const Report& r) {
   for (const ForceVerdict& v : r.verdicts) {
     model_width = std::max(model_width, (v.enabled ? v.model.size() : 3) + 1);
   }
-  out += fmt::format("{:<25}{:<{}}{:>8}{:>9}  verdict (sizes: Table 2.4, {})\n", "forces",
-                     "case", model_width, "/F_D", "/F_max", r.numbers_used.sizes.source);
+  out += fmt::format("{:<25}{:<{}}{:>8}{:>9}  verdict (sizes: Table 2.4, {})\n", "forces", "case",
+                     model_width, "/F_D", "/F_max", r.numbers_used.sizes.source);
   for (const ForceVerdict& v : r.verdicts) {
     std::string line = fmt::format("  {:<5} {:<17}{:<{}}{:>8}{:>9}  {}", force_symbol(v.force),
                                    force_label(v.force), v.enabled ? v.model : "off", model_width,
-                                   number(v.size_vs_drag), number(v.size),
-                                   verdict_text(v.verdict));
+                                   number(v.size_vs_drag), number(v.size), verdict_text(v.verdict));
     if (!v.advice.empty()) {
       // The advice on the same line if it fits in 110 columns, else on the next one.
       if (line.size() + 2 + v.advice.size() > 110) {

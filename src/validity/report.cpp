@@ -12,28 +12,44 @@ namespace riley::validity {
 
 std::string_view status_name(Status status) {
   switch (status) {
-    case Status::holds: return "holds";
-    case Status::fails: return "fails";
-    case Status::unknown: return "unknown";
-    case Status::not_applicable: return "not_applicable";
+    case Status::holds:
+      return "holds";
+    case Status::fails:
+      return "fails";
+    case Status::unknown:
+      return "unknown";
+    case Status::not_applicable:
+      return "not_applicable";
   }
   return "?";
 }
 
 std::string_view criterion_key(CriterionId id) {
   switch (id) {
-    case CriterionId::radius_ratio: return "radius_ratio";
-    case CriterionId::local_reynolds: return "local_reynolds";
-    case CriterionId::particle_reynolds: return "particle_reynolds";
-    case CriterionId::unsteady_reynolds: return "unsteady_reynolds";
-    case CriterionId::shear_reynolds: return "shear_reynolds";
-    case CriterionId::rotation_reynolds: return "rotation_reynolds";
-    case CriterionId::nonsphericity: return "nonsphericity";
-    case CriterionId::knudsen: return "knudsen";
-    case CriterionId::brownian_drift: return "brownian_drift";
-    case CriterionId::brownian_settling: return "brownian_settling";
-    case CriterionId::solid_fraction: return "solid_fraction";
-    case CriterionId::collisions: return "collisions";
+    case CriterionId::radius_ratio:
+      return "radius_ratio";
+    case CriterionId::local_reynolds:
+      return "local_reynolds";
+    case CriterionId::particle_reynolds:
+      return "particle_reynolds";
+    case CriterionId::unsteady_reynolds:
+      return "unsteady_reynolds";
+    case CriterionId::shear_reynolds:
+      return "shear_reynolds";
+    case CriterionId::rotation_reynolds:
+      return "rotation_reynolds";
+    case CriterionId::nonsphericity:
+      return "nonsphericity";
+    case CriterionId::knudsen:
+      return "knudsen";
+    case CriterionId::brownian_drift:
+      return "brownian_drift";
+    case CriterionId::brownian_settling:
+      return "brownian_settling";
+    case CriterionId::solid_fraction:
+      return "solid_fraction";
+    case CriterionId::collisions:
+      return "collisions";
   }
   return "?";
 }
@@ -44,9 +60,12 @@ std::string_view importance_name(Importance importance) {
 
 std::string_view verdict_name(Verdict verdict) {
   switch (verdict) {
-    case Verdict::needed: return "needed";
-    case Verdict::negligible: return "negligible";
-    case Verdict::outside_validity: return "outside_validity";
+    case Verdict::needed:
+      return "needed";
+    case Verdict::negligible:
+      return "negligible";
+    case Verdict::outside_validity:
+      return "outside_validity";
   }
   return "?";
 }
@@ -138,12 +157,14 @@ Status mre_status(const std::vector<Criterion>& criteria) {
 std::vector<std::string> collect_notes(const Input& in, const CaseNumbers& n) {
   std::vector<std::string> notes;
   if (std::isinf(in.flow.time) || n.stokes == 0) {
-    notes.push_back("T is infinite: Table 2.4 covers flow-driven motion only; a start-up slip "
-                    "decays over tau_p with F_H/F_D ~ 3/sqrt(2rho+1) (Table 2.4 with T = tau_p)");
+    notes.push_back(
+        "T is infinite: Table 2.4 covers flow-driven motion only; a start-up slip "
+        "decays over tau_p with F_H/F_D ~ 3/sqrt(2rho+1) (Table 2.4 with T = tau_p)");
   }
   if (!in.slip_velocity && n.slip.settling > n.slip.flow_driven) {
-    notes.push_back("settling dominates the slip: Table 2.4 compares the flow-driven parts of "
-                    "the forces (the steady drag balancing the submerged weight is not counted)");
+    notes.push_back(
+        "settling dominates the slip: Table 2.4 compares the flow-driven parts of "
+        "the forces (the steady drag balancing the submerged weight is not counted)");
   }
   return notes;
 }

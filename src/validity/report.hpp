@@ -72,9 +72,9 @@ std::string_view verdict_text(Verdict verdict);  // "needed", "negligible",
 struct ForceVerdict {
   Force force = Force::drag;
   bool enabled = false;
-  std::string model;          // the case's law ("stokes", "basset", "saffman", ...) or "none"
-  double size = 0;            // estimated size relative to the dominant force
-  double size_vs_drag = 0;    // relative to drag (Table 2.4 normalization; may be +inf)
+  std::string model;        // the case's law ("stokes", "basset", "saffman", ...) or "none"
+  double size = 0;          // estimated size relative to the dominant force
+  double size_vs_drag = 0;  // relative to drag (Table 2.4 normalization; may be +inf)
   Importance importance = Importance::needed;
   Status validity = Status::holds;  // of the conditions behind the model (or the omission)
   std::vector<std::string> failed;  // the conditions that fail, e.g. "Re_p < 0.01 (Eq. 2.8)"

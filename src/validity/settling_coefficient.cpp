@@ -7,7 +7,9 @@
 
 namespace riley::validity {
 
-double RdfPowerLaw::cluster_size() const { return c1 > 0 ? std::pow(c0, 1.0 / c1) : 0.0; }
+double RdfPowerLaw::cluster_size() const {
+  return c1 > 0 ? std::pow(c0, 1.0 / c1) : 0.0;
+}
 
 double lognormal_fit(double a, double b, double c, double x) {
   const double deviation = std::log(x) - b;
@@ -63,8 +65,9 @@ SettlingCoefficient settling_coefficient(double stokes, double radius_over_kolmo
     s.model = "clustering, Zaichik-Alipchenkov RDF (Eq. 2.47, c1/0.42) in Eq. (2.48)";
   } else {
     s.rdf = ireland_rdf(std::min(stokes, 1.0));
-    s.model = stokes > 1 ? "clustering, RDF fit at St = 1 (Eq. 2.50; bound for St > 1) in Eq. (2.48)"
-                         : "clustering, RDF fit (Eq. 2.50) in Eq. (2.48)";
+    s.model = stokes > 1
+                  ? "clustering, RDF fit at St = 1 (Eq. 2.50; bound for St > 1) in Eq. (2.48)"
+                  : "clustering, RDF fit (Eq. 2.50) in Eq. (2.48)";
   }
   s.value = clustering_settling_coefficient(s.rdf, radius_over_kolmogorov);
   s.magnitude = std::max(uniform, s.value);

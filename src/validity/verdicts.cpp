@@ -116,8 +116,8 @@ std::vector<ForceVerdict> build_verdicts(const Input& in, const CaseNumbers& n,
     } else {
       const double re_d = 2.0 * n.particle_reynolds;
       c.require(re_d < f.drag_max_reynolds_diameter,
-                fmt::format("Re_d = {:.3g} < {:.3g} ({} range)", re_d,
-                            f.drag_max_reynolds_diameter, f.drag_name));
+                fmt::format("Re_d = {:.3g} < {:.3g} ({} range)", re_d, f.drag_max_reynolds_diameter,
+                            f.drag_name));
     }
     // What the failing conditions call for, most common first.
     std::string hint;
@@ -145,20 +145,20 @@ std::vector<ForceVerdict> build_verdicts(const Input& in, const CaseNumbers& n,
     verdicts.push_back(decide(v, c, ""));
   }
   {  // F_H: the Basset kernel needs Stokes flow and Eq. (2.13)
-    ForceVerdict v = start(Force::history, f.history, "basset", s.history / dominant,
-                           vs_drag(s.history), table);
+    ForceVerdict v =
+        start(Force::history, f.history, "basset", s.history / dominant, vs_drag(s.history), table);
     Conditions c(criteria);
     c.require(CriterionId::radius_ratio);
     c.require(CriterionId::local_reynolds);
     c.require(CriterionId::unsteady_reynolds);
-    const bool finite_re = c.fails(CriterionId::unsteady_reynolds) ||
-                           c.fails(CriterionId::local_reynolds);
+    const bool finite_re =
+        c.fails(CriterionId::unsteady_reynolds) || c.fails(CriterionId::local_reynolds);
     verdicts.push_back(decide(v, c, finite_re ? "needs a finite-Re kernel" : ""));
   }
   {  // Shear lift, Eq. (2.17)
-    ForceVerdict v = start(Force::shear_lift, f.shear_lift != ShearLiftModel::none,
-                           f.shear_lift_name, n.shear_lift * drag_share, n.shear_lift,
-                           "Eq. (2.17)");
+    ForceVerdict v =
+        start(Force::shear_lift, f.shear_lift != ShearLiftModel::none, f.shear_lift_name,
+              n.shear_lift * drag_share, n.shear_lift, "Eq. (2.17)");
     Conditions c(criteria);
     std::string hint;
     if (f.shear_lift == ShearLiftModel::saffman) {
@@ -177,9 +177,8 @@ std::vector<ForceVerdict> build_verdicts(const Input& in, const CaseNumbers& n,
     verdicts.push_back(decide(v, c, hint));
   }
   {  // Spin lift, Eq. (2.20)
-    ForceVerdict v = start(Force::spin_lift, f.spin_lift != SpinLiftModel::none,
-                           f.spin_lift_name, n.spin_lift * drag_share, n.spin_lift,
-                           "Eq. (2.20)");
+    ForceVerdict v = start(Force::spin_lift, f.spin_lift != SpinLiftModel::none, f.spin_lift_name,
+                           n.spin_lift * drag_share, n.spin_lift, "Eq. (2.20)");
     Conditions c(criteria);
     std::string hint;
     if (f.spin_lift == SpinLiftModel::rubinow_keller) {

@@ -31,7 +31,9 @@ fs::path scratch() {
   return dir;
 }
 
-std::string riley_executable() { return RILEY_EXECUTABLE_PATH; }
+std::string riley_executable() {
+  return RILEY_EXECUTABLE_PATH;
+}
 
 Result run(const std::string& arguments) {
   const fs::path log = scratch() / "log.txt";
@@ -147,8 +149,8 @@ TEST(Cli, RunWritesOutputsAndTheResolvedCaseRepeatsIt) {
 
   // Re-running the resolved case gives the same trajectories, digit for digit.
   const fs::path second = scratch() / "second";
-  const Result again = run("run " + (first / "case.resolved.toml").string() + " --quiet -o " +
-                           second.string());
+  const Result again =
+      run("run " + (first / "case.resolved.toml").string() + " --quiet -o " + second.string());
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_EQ(read(second / "trajectories.csv"), trajectories);
 }

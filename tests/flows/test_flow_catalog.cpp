@@ -72,8 +72,8 @@ TEST(CellularFlow, HandValues) {
   u = flow.sample(Vec3(pi * L / 2, 0, 0), 1.0 / 6.0).velocity;
   EXPECT_NEAR(u(0), 0.3 * 3.72, 1e-15);
   // ∂u/∂t there: U k ω (U/L) cos(π/2) = 0; at t = 0: U k ω U / L = 0.3·2.72·π·3 = 7.6906...
-  EXPECT_NEAR(flow.sample(Vec3(pi * L / 2, 0, 0), 0.0).time_derivative(0),
-              0.3 * 2.72 * pi * 3.0, 1e-13);
+  EXPECT_NEAR(flow.sample(Vec3(pi * L / 2, 0, 0), 0.0).time_derivative(0), 0.3 * 2.72 * pi * 3.0,
+              1e-13);
   // At (πL/4, πL/4), t = 0: all sines and cosines √2/2 → u = (U/2, −U/2, 0),
   // (u·∇)u = (U²/L) (1/2, 1/2, 0) = (0.45, 0.45, 0); ∂u/∂t = (U k ω U/L)(1/2, −1/2, 0).
   const FlowSample s = flow.sample(Vec3(pi * L / 4, pi * L / 4, 0), 0.0);
@@ -96,7 +96,8 @@ TEST(CellularFlow, PeriodicBoxOfFourVortices) {
   // the vorticity ∂v/∂x − ∂u/∂y = 2(U/L) sin(x/L) sin(y/L) changes sign from cell to cell.
   const Vec3 x(0.037, 0.121, 0.0);
   const Vec3 shift(box.period(0), -box.period(1), 0.0);
-  EXPECT_NEAR((flow.sample(x, 0.4).velocity - flow.sample(x + shift, 0.4).velocity).norm(), 0, 1e-14);
+  EXPECT_NEAR((flow.sample(x, 0.4).velocity - flow.sample(x + shift, 0.4).velocity).norm(), 0,
+              1e-14);
   auto vorticity = [&](double cx, double cy) {
     const Mat3 g = flow.sample(Vec3(cx, cy, 0), 0.0).gradient;
     return g(1, 0) - g(0, 1);
@@ -117,9 +118,11 @@ TEST(TaylorGreenFlow, HandValuesAndDecay) {
   const TaylorGreenFlow flow({TaylorGreenForm::decaying_2d, U, k, nu});
   // At (π/(2k), 0): u = U e^{−2νk²t} (1, 0, 0).
   const double t = 3.0;
-  EXPECT_NEAR(flow.sample(Vec3(pi / (2 * k), 0, 0.7), t).velocity(0), U * std::exp(-2 * nu * k * k * t), 1e-15);
+  EXPECT_NEAR(flow.sample(Vec3(pi / (2 * k), 0, 0.7), t).velocity(0),
+              U * std::exp(-2 * nu * k * k * t), 1e-15);
   // p/ρ at the origin: (U²/4)·2·e^{−4νk²t}.
-  EXPECT_NEAR(flow.kinematic_pressure(Vec3::Zero(), t), U * U / 2 * std::exp(-4 * nu * k * k * t), 1e-15);
+  EXPECT_NEAR(flow.kinematic_pressure(Vec3::Zero(), t), U * U / 2 * std::exp(-4 * nu * k * k * t),
+              1e-15);
   EXPECT_NEAR(flow.periodicity().period(0), pi, 1e-15);
   EXPECT_EQ(flow.periodicity().period(2), 0.0);
   const TaylorGreenFlow frozen({TaylorGreenForm::frozen_3d, U, k, 0.0});
@@ -161,7 +164,8 @@ TEST(OscillatingFlow, HandValues) {
   const double t = 0.7, phase = 3.0 * t + 0.4;
   const FlowSample s = flow.sample(Vec3(5, -2, 1), t);
   EXPECT_NEAR((s.velocity - Vec3(0, 0.6, 0.8) * (0.2 + 0.5 * std::sin(phase))).norm(), 0, 1e-15);
-  EXPECT_NEAR((s.material_derivative - Vec3(0, 0.6, 0.8) * (1.5 * std::cos(phase))).norm(), 0, 1e-15);
+  EXPECT_NEAR((s.material_derivative - Vec3(0, 0.6, 0.8) * (1.5 * std::cos(phase))).norm(), 0,
+              1e-15);
   EXPECT_NEAR(flow.scales().time, 1.0 / 3.0, 1e-16);
 }
 

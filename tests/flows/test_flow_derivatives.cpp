@@ -51,7 +51,8 @@ TEST_P(FlowDerivatives, GradientMatchesCentralDifferences) {
       const Vec3 column =
           (flow_->sample(x + e, t).velocity - flow_->sample(x - e, t).velocity) / (2 * h);
       for (int i = 0; i < 3; ++i) {
-        EXPECT_NEAR(g(i, j), column(i), tolerance) << "G(" << i << "," << j << ") at " << x.transpose();
+        EXPECT_NEAR(g(i, j), column(i), tolerance)
+            << "G(" << i << "," << j << ") at " << x.transpose();
       }
     }
   });
@@ -85,7 +86,8 @@ void expect_material_derivative_along_path(const FlowField& flow, const FlowCase
     const double t = time(rng);
     const FlowSample s = flow.sample(x, t);
     const Vec3 step = s.velocity * h;
-    const Vec3 fd = (flow.sample(x + step, t + h).*field - flow.sample(x - step, t - h).*field) / (2 * h);
+    const Vec3 fd =
+        (flow.sample(x + step, t + h).*field - flow.sample(x - step, t - h).*field) / (2 * h);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR((s.*material_derivative)(i), fd(i), tolerance);
   }
 }
@@ -104,7 +106,8 @@ TEST_P(FlowDerivatives, MaterialDerivativeIsLocalPlusConvective) {
   at_random_points([&](const Vec3& x, double t) {
     const FlowSample s = flow_->sample(x, t);
     const Vec3 expected = s.time_derivative + s.gradient * s.velocity;
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.material_derivative(i), expected(i), 16 * eps * scale);
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(s.material_derivative(i), expected(i), 16 * eps * scale);
   });
 }
 
@@ -119,7 +122,8 @@ TEST_P(FlowDerivatives, LaplacianMatchesDivergenceOfTheGradient) {
     for (int j = 0; j < 3; ++j) {
       const Vec3 e = Vec3::Unit(j) * h;
       divergence_of_gradient +=
-          (flow_->sample(x + e, t).gradient.col(j) - flow_->sample(x - e, t).gradient.col(j)) / (2 * h);
+          (flow_->sample(x + e, t).gradient.col(j) - flow_->sample(x - e, t).gradient.col(j)) /
+          (2 * h);
     }
     const Vec3 lap = flow_->sample(x, t).laplacian;
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(lap(i), divergence_of_gradient(i), tolerance);
@@ -170,7 +174,8 @@ TEST_P(FlowDerivatives, BlockEvaluationEqualsPointEvaluation) {
         EXPECT_NEAR(block->dudt[k][i], s.time_derivative(k), a_tol);
         EXPECT_NEAR(block->du_dt[k][i], s.material_derivative(k), a_tol);
         EXPECT_NEAR(block->lap[k][i], s.laplacian(k), l_tol);
-        EXPECT_NEAR(block->dlap_dt[k][i], s.laplacian_material_derivative(k), l_tol * (3 * c.velocity_bound * c.wavenumber + c.time_rate));
+        EXPECT_NEAR(block->dlap_dt[k][i], s.laplacian_material_derivative(k),
+                    l_tol * (3 * c.velocity_bound * c.wavenumber + c.time_rate));
         for (int j = 0; j < 3; ++j) EXPECT_NEAR(block->grad[3 * k + j][i], s.gradient(k, j), g_tol);
       }
     }
@@ -180,8 +185,9 @@ TEST_P(FlowDerivatives, BlockEvaluationEqualsPointEvaluation) {
 TEST_P(FlowDerivatives, BlockLargerThanCapacityIsRejected) {
   std::vector<double> x(FlowBlock::capacity + 1, 0.0);
   auto block = std::make_unique<FlowBlock>();
-  EXPECT_THROW(flow_->sample_block(x.size(), x.data(), x.data(), x.data(), 0.0, FlowNeeds{}, *block),
-               std::length_error);
+  EXPECT_THROW(
+      flow_->sample_block(x.size(), x.data(), x.data(), x.data(), 0.0, FlowNeeds{}, *block),
+      std::length_error);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllFlows, FlowDerivatives, ::testing::ValuesIn(testing::flow_cases()),

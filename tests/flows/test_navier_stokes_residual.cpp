@@ -33,7 +33,8 @@ void expect_navier_stokes(const Flow& flow, double viscosity, double velocity_bo
     }
     const FlowSample s = flow.sample(x, t);
     const Vec3 residual = s.material_derivative + pressure_gradient - viscosity * s.laplacian;
-    EXPECT_LT(residual.lpNorm<Eigen::Infinity>(), tolerance) << "at x = " << x.transpose() << ", t = " << t;
+    EXPECT_LT(residual.lpNorm<Eigen::Infinity>(), tolerance)
+        << "at x = " << x.transpose() << ", t = " << t;
   }
 }
 

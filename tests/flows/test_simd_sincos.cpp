@@ -37,16 +37,24 @@ void expect_accurate_on(double lo, double hi, const char* label) {
   std::uniform_real_distribution<double> uniform(lo, hi);
   ErrorStats stats;
   for (int i = 0; i < 400000; ++i) stats.add(uniform(rng));
-  std::printf("[ sincos  ] %-28s max relative error: sin %.3e  cos %.3e\n", label,
-              stats.worst_sin, stats.worst_cos);
+  std::printf("[ sincos  ] %-28s max relative error: sin %.3e  cos %.3e\n", label, stats.worst_sin,
+              stats.worst_cos);
   EXPECT_LT(stats.worst_sin, required) << label;
   EXPECT_LT(stats.worst_cos, required) << label;
 }
 
-TEST(SimdSinCos, KernelInterval) { expect_accurate_on(-std::numbers::pi / 4, std::numbers::pi / 4, "|x| <= pi/4"); }
-TEST(SimdSinCos, ModerateArguments) { expect_accurate_on(-20.0, 20.0, "|x| <= 20"); }
-TEST(SimdSinCos, LargeArguments) { expect_accurate_on(-1e3, 1e3, "|x| <= 1e3"); }
-TEST(SimdSinCos, UpToOneMillion) { expect_accurate_on(-1e6, 1e6, "|x| <= 1e6"); }
+TEST(SimdSinCos, KernelInterval) {
+  expect_accurate_on(-std::numbers::pi / 4, std::numbers::pi / 4, "|x| <= pi/4");
+}
+TEST(SimdSinCos, ModerateArguments) {
+  expect_accurate_on(-20.0, 20.0, "|x| <= 20");
+}
+TEST(SimdSinCos, LargeArguments) {
+  expect_accurate_on(-1e3, 1e3, "|x| <= 1e3");
+}
+TEST(SimdSinCos, UpToOneMillion) {
+  expect_accurate_on(-1e6, 1e6, "|x| <= 1e6");
+}
 
 TEST(SimdSinCos, NearMultiplesOfHalfPi) {
   // x = the doubles at and next to fl(k·π/2) for k up to 636000 (|x| ≤ 1e6): sin or cos is

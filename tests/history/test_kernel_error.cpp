@@ -30,10 +30,10 @@ TEST(KernelError, ValueAndDerivative) {
   const KernelTable k = kernel_table("I1", 4);
   for (const double tau : {1.0, 2.5, 17.0, 300.0}) {
     const double delta = 1e-5 * tau;
-    const double numeric = (kernel_error(k, tau + delta) - kernel_error(k, tau - delta)) / (2 * delta);
+    const double numeric =
+        (kernel_error(k, tau + delta) - kernel_error(k, tau - delta)) / (2 * delta);
     // Truncation δ²|e'''|/6 ~ 1e-10·|e'|, rounding ε|e|/δ ~ 1e-11|e|/τ.
-    EXPECT_NEAR(kernel_error_derivative(k, tau), numeric,
-                1e-8 * std::abs(numeric) + 1e-10 / tau);
+    EXPECT_NEAR(kernel_error_derivative(k, tau), numeric, 1e-8 * std::abs(numeric) + 1e-10 / tau);
   }
   EXPECT_NEAR(kernel_error(KernelTable{"none", {}, {}}, 4.0), 0.5, 1e-16);
 }
@@ -145,7 +145,10 @@ TEST(KernelError, PeriodicErrorWithOneExponential) {
     const LD basset = std::sin(t) * root * (0.5 - cs.c) - std::cos(t) * root * (0.5 - cs.s);
     // The exponential decays by e^{−s/1.4}: integrate to s = 120 (remainder e^{−85}).
     const LD exponential = testing::integrate(
-        [&](LD s) { return 0.9L * std::sqrt(std::numbers::e_v<LD> / t1) * std::exp(-s / (2 * t1)) * std::sin(t - s); },
+        [&](LD s) {
+          return 0.9L * std::sqrt(std::numbers::e_v<LD> / t1) * std::exp(-s / (2 * t1)) *
+                 std::sin(t - s);
+        },
         window, 120.0L, 400, 20);
     expected += static_cast<double>(std::fabs(basset - exponential)) / 40.0;
   }

@@ -41,9 +41,10 @@ TEST(PeriodicError, BelowTheBound) {
 }
 
 // "Decreases (not strictly)": the error falls by three orders of magnitude from m = 1 to 10 and its
-// running minimum decreases, but E_2π(0.2π) rises from m = 4 to m = 6 (I1: 1.46e-3, 1.80e-3, 1.97e-3;
-// I2t from m = 5 to 6: 1.28e-3 → 1.90e-3), as the thesis notes for Fig. 3.12 ("not as robustly").
-// We assert the overall decrease and that no increase exceeds a factor 1.5.
+// running minimum decreases, but E_2π(0.2π) rises from m = 4 to m = 6
+// (I1: 1.46e-3, 1.80e-3, 1.97e-3; I2t from m = 5 to 6: 1.28e-3 → 1.90e-3), as the thesis notes for
+// Fig. 3.12 ("not as robustly"). We assert the overall decrease and that no increase exceeds a
+// factor 1.5.
 TEST(PeriodicError, DecreasesWithM) {
   for (const char* name : {"I1", "I2t"}) {
     double previous = periodic_error(kernel_table(name, 1), kWindow);

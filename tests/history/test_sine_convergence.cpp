@@ -25,7 +25,8 @@ constexpr double kEndTime = 10.0;
 // Observed orders log2(e(2h)/e(h)) of a sequence of errors for h halving.
 std::vector<double> observed_orders(const std::vector<double>& errors) {
   std::vector<double> orders;
-  for (std::size_t i = 1; i < errors.size(); ++i) orders.push_back(std::log2(errors[i - 1] / errors[i]));
+  for (std::size_t i = 1; i < errors.size(); ++i)
+    orders.push_back(std::log2(errors[i - 1] / errors[i]));
   return orders;
 }
 
@@ -59,11 +60,14 @@ TEST(HistorySine, FullHistoryConvergesAtOrderPPlusOne) {
       double error = 0.0;
       for (int j = 1; j <= 32; ++j) {
         const int k = steps * j / 32;
-        error = std::max(error, std::abs(integral[k] - reference::sine_convolution(k * kEndTime / steps)));
+        error = std::max(error,
+                         std::abs(integral[k] - reference::sine_convolution(k * kEndTime / steps)));
       }
       errors.push_back(error);
     }
-    print_convergence(("full, N_q = 1, order " + std::to_string(order) + ": max error over t = 10j/32").c_str(), 128, errors);
+    print_convergence(
+        ("full, N_q = 1, order " + std::to_string(order) + ": max error over t = 10j/32").c_str(),
+        128, errors);
     const std::vector<double> orders = observed_orders(errors);
     for (std::size_t i = orders.size() - 2; i < orders.size(); ++i) {
       EXPECT_NEAR(orders[i], order + 1.0, 0.15) << "order " << order << " pair " << i;
@@ -96,7 +100,10 @@ TEST(HistorySine, SubsteppingConvergesToTheUnsubsteppedResult) {
       }
       differences.push_back(difference);
     }
-    print_convergence(("full, order " + std::to_string(order) + ": max |I(N_q=4) - I(N_q=1)| over t in [1, 10]").c_str(), 128, differences);
+    print_convergence(
+        ("full, order " + std::to_string(order) + ": max |I(N_q=4) - I(N_q=1)| over t in [1, 10]")
+            .c_str(),
+        128, differences);
     const std::vector<double> orders = observed_orders(differences);
     for (std::size_t i = orders.size() - 2; i < orders.size(); ++i) {
       EXPECT_NEAR(orders[i], order + 1.0, 0.15) << "order " << order << " pair " << i;
@@ -121,12 +128,15 @@ TEST(HistorySine, AlternativeStencilKeepsTheOrder) {
       const std::vector<double> integral = drive_sine(settings, steps, kEndTime);
       double error = 0.0;
       for (int k = steps / 10; k <= steps; ++k) {
-        error = std::max(error, std::abs(integral[k] - reference::sine_convolution(k * kEndTime / steps)));
+        error = std::max(error,
+                         std::abs(integral[k] - reference::sine_convolution(k * kEndTime / steps)));
       }
       errors.push_back(error);
     }
-    print_convergence(("full, N_q = 4, newest_in_last_interval_only, order " + std::to_string(order) +
-                       ": max error over t in [1, 10]").c_str(), 1024, errors);
+    print_convergence(("full, N_q = 4, newest_in_last_interval_only, order " +
+                       std::to_string(order) + ": max error over t in [1, 10]")
+                          .c_str(),
+                      1024, errors);
     const std::vector<double> orders = observed_orders(errors);
     for (std::size_t i = orders.size() - 2; i < orders.size(); ++i) {
       EXPECT_NEAR(orders[i], order + 1.0, 0.15) << "order " << order << " pair " << i;
@@ -185,7 +195,8 @@ TEST(HistorySine, WindowTailConvergesToTheKernelApproximation) {
     deviations.push_back(std::abs(integral[steps] - (exact - kernel_error)));
     last_error = std::abs(integral[steps] - exact);
   }
-  print_convergence("window_tail I1 m=10, t_w=1, order 2: |I_h(10) - (I(10) - E_K(10))|", 1280, deviations);
+  print_convergence("window_tail I1 m=10, t_w=1, order 2: |I_h(10) - (I(10) - E_K(10))|", 1280,
+                    deviations);
   std::printf("  E_K(10) = %.4e, |I_h(10) - I(10)| at N = 5120: %.4e\n", kernel_error, last_error);
   for (const double order : observed_orders(deviations)) EXPECT_NEAR(order, 3.0, 0.15);
   // Plateau: |I_h − I| = |E_K(10)| = 5.03e-5 up to the quadrature error (5e-10 here).
@@ -219,7 +230,9 @@ TEST(HistorySine, WindowTailWithSubstepsAtEveryPhase) {
     }
     deviations.push_back(deviation);
   }
-  print_convergence("window_tail I1 m=10, t_w=1, order 2, N_q=3: max over 40 steps of |I_h - (I - E_K)|", 960, deviations);
+  print_convergence(
+      "window_tail I1 m=10, t_w=1, order 2, N_q=3: max over 40 steps of |I_h - (I - E_K)|", 960,
+      deviations);
   for (const double order : observed_orders(deviations)) EXPECT_NEAR(order, 3.0, 0.15);
 }
 
@@ -231,9 +244,10 @@ TEST(HistorySine, FirstOrderWindowTail) {
   settings.window = 1.0;
   settings.kernel = kernel_table("I2t", 6);
   const double kernel_error = kernel_error_of_sine(settings.kernel, 1.0, 1.0, kEndTime);
-  const std::vector<double> deviations = deviations_at_end(
-      settings, 640, 2560, reference::sine_convolution(kEndTime) - kernel_error);
-  print_convergence("window_tail I2t m=6, t_w=1, order 1: |I_h(10) - (I(10) - E_K(10))|", 640, deviations);
+  const std::vector<double> deviations =
+      deviations_at_end(settings, 640, 2560, reference::sine_convolution(kEndTime) - kernel_error);
+  print_convergence("window_tail I2t m=6, t_w=1, order 1: |I_h(10) - (I(10) - E_K(10))|", 640,
+                    deviations);
   for (const double order : observed_orders(deviations)) EXPECT_NEAR(order, 2.0, 0.15);
 }
 
@@ -247,9 +261,10 @@ TEST(HistorySine, ThirdOrderWindowTailWithSubsteps) {
   settings.window = 1.0;
   settings.kernel = kernel_table("I1", 10);
   const double kernel_error = kernel_error_of_sine(settings.kernel, 1.0, 1.0, kEndTime);
-  const std::vector<double> deviations = deviations_at_end(
-      settings, 640, 2560, reference::sine_convolution(kEndTime) - kernel_error);
-  print_convergence("window_tail I1 m=10, t_w=1, order 3, N_q=2: |I_h(10) - (I(10) - E_K(10))|", 640, deviations);
+  const std::vector<double> deviations =
+      deviations_at_end(settings, 640, 2560, reference::sine_convolution(kEndTime) - kernel_error);
+  print_convergence("window_tail I1 m=10, t_w=1, order 3, N_q=2: |I_h(10) - (I(10) - E_K(10))|",
+                    640, deviations);
   for (const double order : observed_orders(deviations)) EXPECT_NEAR(order, 4.0, 0.15);
 }
 
@@ -264,7 +279,8 @@ TEST(HistorySine, WindowWithoutTail) {
   const double truncated =
       reference::sine_convolution(kEndTime) - kernel_error_of_sine(no_tail, 1.0, 1.0, kEndTime);
   const std::vector<double> deviations = deviations_at_end(settings, 1280, 5120, truncated);
-  print_convergence("window (no tail), t_w=1, order 2: |I_h(10) - truncated integral|", 1280, deviations);
+  print_convergence("window (no tail), t_w=1, order 2: |I_h(10) - truncated integral|", 1280,
+                    deviations);
   for (const double order : observed_orders(deviations)) EXPECT_NEAR(order, 3.0, 0.15);
 }
 

@@ -16,9 +16,15 @@ namespace {
 using testing::integrate;
 using LD = long double;
 
-LD p32(LD x) { return x * std::sqrt(x); }        // x^{3/2}
-LD p52(LD x) { return x * x * std::sqrt(x); }    // x^{5/2}
-LD p72(LD x) { return x * x * x * std::sqrt(x); }  // x^{7/2}
+LD p32(LD x) {
+  return x * std::sqrt(x);
+}  // x^{3/2}
+LD p52(LD x) {
+  return x * x * std::sqrt(x);
+}  // x^{5/2}
+LD p72(LD x) {
+  return x * x * x * std::sqrt(x);
+}  // x^{7/2}
 
 // Thesis Eq. (3.27) (Daitche 2013), φ = 1.
 LD alpha_closed_form(int j, int n) {
@@ -61,12 +67,17 @@ LD gamma_closed_form(int j) {
   const LD r3 = std::sqrt(3.0L);
   const LD r5 = std::sqrt(5.0L);
   switch (j) {
-    case 0: return 244 * r2 / 315;
-    case 1: return 362 * r3 / 105 - 976 * r2 / 315;
-    case 2: return 5584.0L / 315 - 1448 * r3 / 105 + 1464 * r2 / 315;
-    case 3: return 1130 * r5 / 63 - 22336.0L / 315 + 2172 * r3 / 105 - 976 * r2 / 315;
+    case 0:
+      return 244 * r2 / 315;
+    case 1:
+      return 362 * r3 / 105 - 976 * r2 / 315;
+    case 2:
+      return 5584.0L / 315 - 1448 * r3 / 105 + 1464 * r2 / 315;
+    case 3:
+      return 1130 * r5 / 63 - 22336.0L / 315 + 2172 * r3 / 105 - 976 * r2 / 315;
     default:
-      return 48.0L / 315 * (p72(j + 2) + p72(j - 2) - 4 * p72(j + 1) - 4 * p72(j - 1) + 6 * p72(j)) +
+      return 48.0L / 315 *
+                 (p72(j + 2) + p72(j - 2) - 4 * p72(j + 1) - 4 * p72(j - 1) + 6 * p72(j)) +
              2.0L / 9 * (4 * p32(j + 1) + 4 * p32(j - 1) - p32(j + 2) - p32(j - 2) - 6 * p32(j));
   }
 }
@@ -82,7 +93,8 @@ TEST(WindowWeights, FirstOrderMatchesEq327AtPhiOne) {
     const std::vector<double> mu = window_weights(1, n, 1.0);
     for (int j = 0; j <= n; ++j) {
       const double expected = static_cast<double>(alpha_closed_form(j, n));
-      EXPECT_NEAR(mu[j], expected, kClosedFormTolerance * std::abs(expected)) << "n=" << n << " j=" << j;
+      EXPECT_NEAR(mu[j], expected, kClosedFormTolerance * std::abs(expected))
+          << "n=" << n << " j=" << j;
     }
   }
 }
@@ -92,7 +104,8 @@ TEST(WindowWeights, SecondOrderMatchesEq328AtPhiOne) {
     const std::vector<double> mu = window_weights(2, n, 1.0);
     for (int j = 0; j <= n; ++j) {
       const double expected = static_cast<double>(beta_closed_form(j, n));
-      EXPECT_NEAR(mu[j], expected, kClosedFormTolerance * std::abs(expected)) << "n=" << n << " j=" << j;
+      EXPECT_NEAR(mu[j], expected, kClosedFormTolerance * std::abs(expected))
+          << "n=" << n << " j=" << j;
     }
   }
 }
@@ -104,7 +117,8 @@ TEST(WindowWeights, ThirdOrderMatchesDaitche2013AtPhiOne) {
     const std::vector<double> mu = window_weights(3, n, 1.0);
     for (int j = 0; j <= std::min(n - 4, 24); ++j) {
       const double expected = static_cast<double>(gamma_closed_form(j));
-      EXPECT_NEAR(mu[j], expected, kClosedFormTolerance * std::abs(expected)) << "n=" << n << " j=" << j;
+      EXPECT_NEAR(mu[j], expected, kClosedFormTolerance * std::abs(expected))
+          << "n=" << n << " j=" << j;
     }
   }
 }
@@ -119,8 +133,7 @@ TEST(WindowWeights, AppendixBFormulasForAnyPhi) {
       EXPECT_NEAR(first[0], 4.0 / 3.0 * std::sqrt(phi), 1e-15);
       EXPECT_NEAR(first[1], 4.0 / 3.0 * (1 + phi) * (std::sqrt(1 + phi) - std::sqrt(phi)), 1e-15);
       const std::vector<double> second = window_weights(2, n, phi);
-      EXPECT_NEAR(second[0], 4.0 / (15.0 * phi) * std::sqrt(1 + phi) * (4 * phi - 1),
-                  1e-15 / phi);
+      EXPECT_NEAR(second[0], 4.0 / (15.0 * phi) * std::sqrt(1 + phi) * (4 * phi - 1), 1e-15 / phi);
     }
   }
 }
@@ -139,7 +152,8 @@ LD reference_weight(int order, int n, LD phi, int j, bool newest_in_last_only = 
     // (App. B, Fig. B.3); the φ = 1 closed forms above fix this placement independently.
     int o = i - (order - 1) / 2;
     // The alternative rule keeps τ_n out of every stencil but the last interval's.
-    const int last = (newest_in_last_only && i < n - 1 && n - 1 >= order) ? n - 1 - order : n - order;
+    const int last =
+        (newest_in_last_only && i < n - 1 && n - 1 >= order) ? n - 1 - order : n - order;
     if (o < 0) o = 0;
     if (o > last) o = last;
     if (point < o || point > o + order) continue;
@@ -173,10 +187,11 @@ TEST(WindowWeights, MatchLongDoubleQuadratureForRandomPhi) {
       const LD expected = reference_weight(order, n, phi, j, alternative);
       // Rounding: the double weights are sums of ≤ 4 interval integrals of size ≤ |μ_j|/φ^p,
       // each good to a few ε; 2e-15 (1 + |μ_j|) / φ^p bounds it with margin.
-      const double tolerance = 2e-15 * (1.0 + std::abs(static_cast<double>(expected))) /
-                               std::pow(phi, order);
+      const double tolerance =
+          2e-15 * (1.0 + std::abs(static_cast<double>(expected))) / std::pow(phi, order);
       EXPECT_NEAR(mu[j], static_cast<double>(expected), tolerance)
-          << "order " << order << " n " << n << " φ " << phi << " j " << j << " alt " << alternative;
+          << "order " << order << " n " << n << " φ " << phi << " j " << j << " alt "
+          << alternative;
     }
   }
 }
@@ -189,9 +204,11 @@ TEST(WindowWeights, NewestWeightSign) {
     for (const int n : {4, 10, 50}) {
       EXPECT_EQ(window_weights(2, n, phi)[0] < 0.0, phi < 0.25) << "φ " << phi;
       for (int order = 1; order <= 3; ++order) {
-        const double w0 = window_weights(order, n, phi, StencilRule::newest_in_last_interval_only)[0];
+        const double w0 =
+            window_weights(order, n, phi, StencilRule::newest_in_last_interval_only)[0];
         EXPECT_GT(w0, 0.0) << "order " << order << " φ " << phi;
-        EXPECT_LT(w0, 2.0 * std::sqrt(phi)) << "order " << order << " φ " << phi;  // ≤ ∫_0^φ s^{-1/2}
+        EXPECT_LT(w0, 2.0 * std::sqrt(phi))
+            << "order " << order << " φ " << phi;  // ≤ ∫_0^φ s^{-1/2}
       }
     }
   }
@@ -203,22 +220,23 @@ TEST(WindowWeights, ExactForPolynomialsUpToTheOrder) {
   for (int order = 1; order <= 3; ++order) {
     for (const int n : {order, order + 1, 7, 40}) {
       for (const double phi : {0.1, 0.6, 1.0}) {
-       for (const StencilRule rule : {StencilRule::nearest, StencilRule::newest_in_last_interval_only}) {
-        const std::vector<double> mu = window_weights(order, n, phi, rule);
-        auto s = [&](int q) { return q == n ? 0.0 : (n - 1 - q) + phi; };
-        for (int k = 0; k <= order + 1; ++k) {
-          double quadrature = 0.0;
-          for (int j = 0; j <= n; ++j) quadrature += mu[j] * std::pow(s(n - j), k);
-          const double exact = std::pow(s(0), k + 0.5) / (k + 0.5);
-          if (k <= order) {
-            EXPECT_NEAR(quadrature, exact, 1e-13 * exact / std::pow(phi, order))
-                << "order " << order << " n " << n << " φ " << phi << " k " << k;
-          } else if (n > order) {
-            EXPECT_GT(std::abs(quadrature - exact), 1e-10 * exact)
-                << "degree p + 1 must not be exact: order " << order << " n " << n;
+        for (const StencilRule rule :
+             {StencilRule::nearest, StencilRule::newest_in_last_interval_only}) {
+          const std::vector<double> mu = window_weights(order, n, phi, rule);
+          auto s = [&](int q) { return q == n ? 0.0 : (n - 1 - q) + phi; };
+          for (int k = 0; k <= order + 1; ++k) {
+            double quadrature = 0.0;
+            for (int j = 0; j <= n; ++j) quadrature += mu[j] * std::pow(s(n - j), k);
+            const double exact = std::pow(s(0), k + 0.5) / (k + 0.5);
+            if (k <= order) {
+              EXPECT_NEAR(quadrature, exact, 1e-13 * exact / std::pow(phi, order))
+                  << "order " << order << " n " << n << " φ " << phi << " k " << k;
+            } else if (n > order) {
+              EXPECT_GT(std::abs(quadrature - exact), 1e-10 * exact)
+                  << "degree p + 1 must not be exact: order " << order << " n " << n;
+            }
           }
         }
-       }
       }
     }
   }

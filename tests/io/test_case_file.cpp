@@ -93,7 +93,8 @@ TEST(CaseFile, IntegersAreAcceptedAsNumbersAndRangesChecked) {
   EXPECT_EQ(c.integer("n", 1, 1, 10), 3);
   EXPECT_DOUBLE_EQ(c.number("x", NumberRule::positive()), 2.0);
   CaseFile d = CaseFile::parse("n = 30\n", "c.toml");
-  EXPECT_NE(error_of([&] { d.integer("n", 1, 1, 10); }).find("between 1 and 10"), std::string::npos);
+  EXPECT_NE(error_of([&] { d.integer("n", 1, 1, 10); }).find("between 1 and 10"),
+            std::string::npos);
 }
 
 TEST(CaseFile, OverridesReplaceValuesAndAreNamedInErrors) {
@@ -103,7 +104,8 @@ TEST(CaseFile, OverridesReplaceValuesAndAreNamedInErrors) {
   EXPECT_DOUBLE_EQ(c.number("time.step", NumberRule::positive()), 0.005);
   constexpr std::array<std::string_view, 2> kMethods{"none", "full"};
   EXPECT_EQ(c.choice("forces.history.method", "full", kMethods), "none");
-  const std::string message = error_of([&] { c.number("fluid.viscosity", NumberRule::positive()); });
+  const std::string message =
+      error_of([&] { c.number("fluid.viscosity", NumberRule::positive()); });
   EXPECT_NE(message.find("--set fluid.viscosity=-1"), std::string::npos) << message;
 }
 

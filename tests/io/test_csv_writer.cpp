@@ -9,7 +9,8 @@
 namespace fs = std::filesystem;
 
 TEST(CsvSeries, OnlyCommittedCompleteRowsReachTheFile) {
-  const fs::path file = fs::temp_directory_path() / ("riley_csv_" + std::to_string(getpid()) + ".csv");
+  const fs::path file =
+      fs::temp_directory_path() / ("riley_csv_" + std::to_string(getpid()) + ".csv");
   auto read = [&] {
     std::ifstream in(file);
     std::stringstream s;

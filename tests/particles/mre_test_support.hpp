@@ -18,8 +18,8 @@ struct Sample {
 // Runs to `end_time`, recording particle 0 every `every` steps (and at the end).
 inline std::vector<Sample> run_single(const flows::FlowField& flow,
                                       const particles::MreModel& model,
-                                      const particles::Release& release, double dt,
-                                      double end_time, long every = 0) {
+                                      const particles::Release& release, double dt, double end_time,
+                                      long every = 0) {
   particles::MreIntegrator integrator(flow, model, dt);
   integrator.add_release(release);
   std::vector<Sample> samples;

@@ -85,8 +85,9 @@ TEST(DragLaws, GanserSphereAndNonsphereHandValues) {
   // Re = 100: 100^0.6567 = 20.57785; 0.24·(1 + 2.300604) = 0.792145; + 0.4305/34.05 = 0.0126432
   EXPECT_NEAR(cd(DragLaw::ganser, 100.0), 0.804788046622, 0.8 * rel);
   // ψ = 0.8, isometric: K1 = 1/(1/3 + (2/3)/√0.8) = 3/(1 + 2.236068) = 0.927050983;
-  // K2 = 10^(1.8148·(−log10 0.8)^0.5743) = 10^(1.8148·0.0969100^0.5743) = 10^0.4750073 = 2.98543283;
-  // Re = 100: Re* = Re K1 K2 = 276.7648; C_D = K2 [(24/Re*)(1 + 0.1118 Re*^0.6567) + 0.4305/(1 + 3305/Re*)]
+  // K2 = 10^(1.8148·(−log10 0.8)^0.5743) = 10^(1.8148·0.0969100^0.5743) = 10^0.4750073
+  // = 2.98543283; Re = 100: Re* = Re K1 K2 = 276.7648; C_D = K2 [(24/Re*)(1 + 0.1118 Re*^0.6567) +
+  // 0.4305/(1 + 3305/Re*)]
   //           = 1.52040323055
   const ParticleShape psi08{0.8, 1.0};
   EXPECT_NEAR(ganser_stokes_shape_factor(psi08), 0.927050983125, 1e-11);
@@ -108,8 +109,10 @@ TEST(DragLaws, StokesLimits) {
   // f → 1 as Re_d → 0 for the sphere laws with a Stokes limit; the error is the first
   // correction term: SN 0.15 Re^0.687, HL 0.1806 Re^0.6459, Ganser 0.1118 Re^0.6567.
   const double re = 1e-8;
-  EXPECT_NEAR(drag_correction(DragLaw::schiller_naumann, re), 1.0, 0.15 * std::pow(re, 0.687) * 1.01);
-  EXPECT_NEAR(drag_correction(DragLaw::haider_levenspiel, re), 1.0, 0.1806 * std::pow(re, 0.6459) * 1.01);
+  EXPECT_NEAR(drag_correction(DragLaw::schiller_naumann, re), 1.0,
+              0.15 * std::pow(re, 0.687) * 1.01);
+  EXPECT_NEAR(drag_correction(DragLaw::haider_levenspiel, re), 1.0,
+              0.1806 * std::pow(re, 0.6459) * 1.01);
   EXPECT_NEAR(drag_correction(DragLaw::ganser, re), 1.0, 0.1118 * std::pow(re, 0.6567) * 1.01);
   EXPECT_EQ(drag_correction(DragLaw::schiller_naumann, 0.0), 1.0);
   EXPECT_EQ(drag_correction(DragLaw::haider_levenspiel, 0.0), 1.0);

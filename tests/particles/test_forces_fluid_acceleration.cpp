@@ -30,8 +30,12 @@ TEST(FluidAccelerationForces, HandValues) {
   const Vec3 added = added_mass_explicit_force(m_f, a, du_dt, dlap_dt);
   EXPECT_NEAR((added - 1e-6 * Vec3(1.00001, -2.0, 0.49997)).norm(), 0.0, 1e-20);
   // F_U* = F_U + that (thesis Eq. 3.51); without Faxén: 3/2 m_f Du/Dt
-  EXPECT_NEAR((fluid_acceleration_force(m_f, a, du_dt, dlap_dt) - (undisturbed_flow_force(m_f, du_dt) + added)).norm(), 0.0, 1e-21);
-  EXPECT_NEAR((fluid_acceleration_force(m_f, a, du_dt, Vec3::Zero()) - 1.5 * m_f * du_dt).norm(), 0.0, 1e-21);
+  EXPECT_NEAR((fluid_acceleration_force(m_f, a, du_dt, dlap_dt) -
+               (undisturbed_flow_force(m_f, du_dt) + added))
+                  .norm(),
+              0.0, 1e-21);
+  EXPECT_NEAR((fluid_acceleration_force(m_f, a, du_dt, Vec3::Zero()) - 1.5 * m_f * du_dt).norm(),
+              0.0, 1e-21);
   EXPECT_EQ(effective_mass(3e-6, m_f), 4e-6);
   // F_W = (m_p − m_f) g: a heavy particle is pushed along g, a light one against it.
   const Vec3 g(0, 0, -9.81);
@@ -50,7 +54,8 @@ TEST(FluidAccelerationForces, NeutrallyBuoyantParticleIsATracer) {
                      weight_minus_buoyancy(m, m, Vec3(0, -9.81, 0)) +
                      drag_force(DragModel{}, s.velocity - s.velocity, a, 1000.0, 1e-6);
   const Vec3 acceleration = force / effective_mass(m, m);
-  EXPECT_NEAR((acceleration - s.material_derivative).norm(), 0.0, 1e-14 * s.material_derivative.norm());
+  EXPECT_NEAR((acceleration - s.material_derivative).norm(), 0.0,
+              1e-14 * s.material_derivative.norm());
 }
 
 TEST(FluidAccelerationForces, ReleaseFromRestInStillFluid) {

@@ -94,12 +94,17 @@ TEST(RubinowKellerLift, MagnusDirectionAndHandValue) {
   EXPECT_EQ(f(0), 0.0);
   // In a vortical flow only the rotation relative to the fluid counts: Ω_p = ω/2 gives no lift.
   const Vec3 vorticity(0.4, -2.0, 6.0);
-  EXPECT_NEAR(rubinow_keller_lift(Vec3(0.3, 0.1, -0.2), 0.5 * vorticity, vorticity, 1e-3, rho).norm(), 0.0, 1e-25);
-  EXPECT_EQ(spin_lift_force(SpinLiftLaw::none, Vec3(1, 0, 0), Vec3(0, 0, 1), Vec3::Zero(), 1e-3, rho, nu), Vec3::Zero());
+  EXPECT_NEAR(
+      rubinow_keller_lift(Vec3(0.3, 0.1, -0.2), 0.5 * vorticity, vorticity, 1e-3, rho).norm(), 0.0,
+      1e-25);
+  EXPECT_EQ(
+      spin_lift_force(SpinLiftLaw::none, Vec3(1, 0, 0), Vec3(0, 0, 1), Vec3::Zero(), 1e-3, rho, nu),
+      Vec3::Zero());
 }
 
 TEST(RubinowKellerTorque, HandValueAndSplit) {
-  // μ = 1e-3 Pa s, a = 1e-3 m, ω = 2 ẑ, Ω_p = 0: T = 8π μ a³ ω/2 = 8π·1e-12 ẑ = 2.51327412287e-11 ẑ.
+  // μ = 1e-3 Pa s, a = 1e-3 m, ω = 2 ẑ, Ω_p = 0: T = 8π μ a³ ω/2 = 8π·1e-12 ẑ = 2.51327412287e-11
+  // ẑ.
   const LinearTorque torque = rubinow_keller_torque(Vec3(0, 0, 2), 1e-3, mu);
   EXPECT_NEAR(torque.coefficient, 8 * pi * 1e-12, 1e-25);
   EXPECT_NEAR(torque.at(Vec3::Zero())(2), 2.51327412287e-11, 1e-22);
@@ -126,13 +131,15 @@ TEST(RubinowKellerTorque, ImplicitRelaxationToHalfTheVorticity) {
   double spin_z = 0.0;
   const double dt = tau / 1000;
   for (int step = 0; step < 1000; ++step) {
-    spin_z = (inertia * spin_z + dt * torque.explicit_part(2)) / (inertia + dt * torque.coefficient);
+    spin_z =
+        (inertia * spin_z + dt * torque.explicit_part(2)) / (inertia + dt * torque.coefficient);
   }
   const double exact = 1.0 - std::exp(-1.0);
   EXPECT_NEAR(spin_z, exact, 2.5e-4);
   EXPECT_GT(std::abs(spin_z - exact), 1e-5);  // a first-order scheme: the error is there
   // A huge step is stable and lands on the equilibrium ω/2.
-  spin_z = (inertia * 0.0 + 1e6 * tau * torque.explicit_part(2)) / (inertia + 1e6 * tau * torque.coefficient);
+  spin_z = (inertia * 0.0 + 1e6 * tau * torque.explicit_part(2)) /
+           (inertia + 1e6 * tau * torque.coefficient);
   EXPECT_NEAR(spin_z, 1.0, 1e-5);
 }
 

@@ -56,7 +56,8 @@ TEST(TerminalVelocity, RecoversAConstructedBalanceForEveryLaw) {
         // ρ_p is stored to ε ρ_p, so Δρ = ρ_p − ρ_f (∝ f v, which grows at most like v²) carries
         // a relative error ε ρ_p / Δρ that shows in v up to that size (1e-11 at Re_d = 0.05,
         // where Δρ = 0.0115 kg/m³); plus the solver's 1e-14.
-        const double representation = std::numeric_limits<double>::epsilon() * rho_p / (rho_p - rho_f);
+        const double representation =
+            std::numeric_limits<double>::epsilon() * rho_p / (rho_p - rho_f);
         EXPECT_NEAR(found, v, v * (1e-13 + 2 * representation))
             << drag_law_name(model.law) << " Re_d = " << re_d;
       }
@@ -78,7 +79,8 @@ TEST(TerminalVelocity, SmallParticlesTendToStokes) {
 }
 
 TEST(TerminalVelocity, LightParticlesRiseNeutralOnesStay) {
-  const SettlingProblem light{DragModel{DragLaw::schiller_naumann, {}}, 5e-4, 800.0, 1000.0, 1e-6, 9.81};
+  const SettlingProblem light{
+      DragModel{DragLaw::schiller_naumann, {}}, 5e-4, 800.0, 1000.0, 1e-6, 9.81};
   EXPECT_LT(terminal_velocity(light), 0.0);
   SettlingProblem heavy = light;
   heavy.particle_density = 1200.0;  // same |ρ_p − ρ_f|: the same speed, the other way

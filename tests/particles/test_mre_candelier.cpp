@@ -44,10 +44,10 @@ CandelierRun run_candelier(history::Method method, double dt, double end = 100.0
   release.density = 1500.0;
   const auto samples = run_single(flow, candelier_model(method), release, dt, end);
   const Vec3 x = samples.back().position;
-  const reference::CandelierSolution exact(
-      reference::CandelierParameters{},
-      method == history::Method::none ? reference::BassetHistory::neglected
-                                      : reference::BassetHistory::included);
+  const reference::CandelierSolution exact(reference::CandelierParameters{},
+                                           method == history::Method::none
+                                               ? reference::BassetHistory::neglected
+                                               : reference::BassetHistory::included);
   const double r = exact.distance_from_axis(end);
   const double error = (r - std::hypot(x.x(), x.y())) / r;
   std::printf("measured Candelier dt = %g: E(%g) = %.3e\n", dt, end, error);

@@ -56,8 +56,8 @@ TEST(MreEngine, TerminalVelocityOfEveryDragLaw) {
     problem.gravity = 9.81;
     const double expected = particles::terminal_velocity(problem);
     EXPECT_NEAR(-samples.back().velocity.z() / expected, 1.0, 1e-9)
-        << particles::drag_law_names[static_cast<int>(law)] << ": v = "
-        << samples.back().velocity.z() << ", balance " << expected;
+        << particles::drag_law_names[static_cast<int>(law)]
+        << ": v = " << samples.back().velocity.z() << ", balance " << expected;
   }
 }
 
@@ -185,13 +185,13 @@ TEST(MreEngine, InitialForcesMatchTheMaxeyRileyTerms) {
   const flows::FlowSample u = flow.sample(x, 0.0);
   const double a = r.radius, volume = 4.0 / 3.0 * M_PI * a * a * a;
   const double mp = r.density * volume, mf = 1000 * volume, mu = 1e-3;
-  const Vec3 expected = (mp - mf) * m.forces.gravity + mf * u.material_derivative +
-                        0.5 * mf * (u.material_derivative +
-                                    a * a / 10 * u.laplacian_material_derivative) +
-                        6 * M_PI * mu * a * (u.velocity + a * a / 6 * u.laplacian - r.velocity);
+  const Vec3 expected =
+      (mp - mf) * m.forces.gravity + mf * u.material_derivative +
+      0.5 * mf * (u.material_derivative + a * a / 10 * u.laplacian_material_derivative) +
+      6 * M_PI * mu * a * (u.velocity + a * a / 6 * u.laplacian - r.velocity);
   const Vec3 got(s.fx[0], s.fy[0], s.fz[0]);
-  EXPECT_LT((got - expected).norm(), 1e-12 * expected.norm()) << got.transpose() << " vs "
-                                                              << expected.transpose();
+  EXPECT_LT((got - expected).norm(), 1e-12 * expected.norm())
+      << got.transpose() << " vs " << expected.transpose();
   // The Faxén part is far above the tolerance (otherwise the test would not see it).
   const Vec3 faxen = 6 * M_PI * mu * a * a * a / 6 * u.laplacian +
                      0.5 * mf * a * a / 10 * u.laplacian_material_derivative;

@@ -20,8 +20,8 @@ using testing_support::run_single;
 // A glass bead (ρ_p = 2500) of radius 0.1 mm in water: τ_p = (ρ_p + ρ_f/2) 2a²/(9μ) = 6.67 ms,
 // Stokes terminal velocity v_T = 2(ρ_p − ρ_f) g a²/(9μ) = 3.27 cm/s.
 constexpr double kRadius = 1e-4, kParticleDensity = 2500, kFluidDensity = 1000, kNu = 1e-6;
-constexpr double kTauP = (kParticleDensity + 0.5 * kFluidDensity) * 2 * kRadius * kRadius /
-                         (9 * kFluidDensity * kNu);
+constexpr double kTauP =
+    (kParticleDensity + 0.5 * kFluidDensity) * 2 * kRadius * kRadius / (9 * kFluidDensity * kNu);
 
 particles::MreModel model(history::Method method) {
   particles::MreModel m;
@@ -67,8 +67,8 @@ double settling_error(history::Method method, double dt) {
   const reference::SettlingSolution exact(p, method == history::Method::none
                                                  ? reference::BassetHistory::neglected
                                                  : reference::BassetHistory::included);
-  return max_velocity_error(samples, [&](double t) { return exact.velocity(t); },
-                            exact.terminal_velocity().norm());
+  return max_velocity_error(
+      samples, [&](double t) { return exact.velocity(t); }, exact.terminal_velocity().norm());
 }
 
 }  // namespace
@@ -78,8 +78,8 @@ double settling_error(history::Method method, double dt) {
 TEST(MreSettling, WithoutHistoryIsSecondOrder) {
   const double coarse = settling_error(history::Method::none, kTauP / 20);
   const double fine = settling_error(history::Method::none, kTauP / 40);
-  std::printf("measured settling none: error(tau/20) = %.3e, error(tau/40) = %.3e, order %.2f\n", coarse, fine,
-              testing_support::observed_order(coarse, fine));
+  std::printf("measured settling none: error(tau/20) = %.3e, error(tau/40) = %.3e, order %.2f\n",
+              coarse, fine, testing_support::observed_order(coarse, fine));
   EXPECT_LT(fine, 1e-4);
   EXPECT_NEAR(testing_support::observed_order(coarse, fine), 2.0, 0.2) << coarse << " " << fine;
 }
@@ -90,8 +90,8 @@ TEST(MreSettling, WithoutHistoryIsSecondOrder) {
 TEST(MreSettling, WithFullHistoryConverges) {
   const double coarse = settling_error(history::Method::full, kTauP / 20);
   const double fine = settling_error(history::Method::full, kTauP / 40);
-  std::printf("measured settling full: error(tau/20) = %.3e, error(tau/40) = %.3e, order %.2f\n", coarse, fine,
-              testing_support::observed_order(coarse, fine));
+  std::printf("measured settling full: error(tau/20) = %.3e, error(tau/40) = %.3e, order %.2f\n",
+              coarse, fine, testing_support::observed_order(coarse, fine));
   EXPECT_LT(fine, 3e-5) << coarse << " " << fine;
   EXPECT_GE(testing_support::observed_order(coarse, fine), 1.8) << coarse << " " << fine;
 }
@@ -116,8 +116,8 @@ double oscillation_error(history::Method method, double dt, double* amplitude_ra
   particles::MreModel m = model(method);
   m.forces.gravity = Vec3::Zero();
   const double period = 2 * M_PI / f.angular_frequency;
-  const auto samples =
-      run_single(flow, m, bead(false), dt, 5 * period, std::max(1L, std::lround(0.05 * period / dt)));
+  const auto samples = run_single(flow, m, bead(false), dt, 5 * period,
+                                  std::max(1L, std::lround(0.05 * period / dt)));
   reference::OscillatingFlowParameters p;
   p.radius = kRadius;
   p.particle_density = kParticleDensity;
@@ -129,7 +129,8 @@ double oscillation_error(history::Method method, double dt, double* amplitude_ra
                                                         ? reference::BassetHistory::neglected
                                                         : reference::BassetHistory::included);
   if (amplitude_ratio) *amplitude_ratio = std::abs(exact.response_factor());
-  return max_velocity_error(samples, [&](double t) { return exact.velocity(t); }, f.amplitude);
+  return max_velocity_error(
+      samples, [&](double t) { return exact.velocity(t); }, f.amplitude);
 }
 
 }  // namespace
@@ -138,8 +139,8 @@ double oscillation_error(history::Method method, double dt, double* amplitude_ra
 TEST(MreOscillation, WithoutHistory) {
   const double coarse = oscillation_error(history::Method::none, kTauP / 20);
   const double fine = oscillation_error(history::Method::none, kTauP / 40);
-  std::printf("measured oscillation none: error(tau/20) = %.3e, error(tau/40) = %.3e, order %.2f\n", coarse, fine,
-              testing_support::observed_order(coarse, fine));
+  std::printf("measured oscillation none: error(tau/20) = %.3e, error(tau/40) = %.3e, order %.2f\n",
+              coarse, fine, testing_support::observed_order(coarse, fine));
   EXPECT_LT(fine, 4e-4);
   EXPECT_NEAR(testing_support::observed_order(coarse, fine), 2.0, 0.2) << coarse << " " << fine;
 }
@@ -148,8 +149,8 @@ TEST(MreOscillation, WithoutHistory) {
 TEST(MreOscillation, WithFullHistory) {
   const double coarse = oscillation_error(history::Method::full, kTauP / 20);
   const double fine = oscillation_error(history::Method::full, kTauP / 40);
-  std::printf("measured oscillation full: error(tau/20) = %.3e, error(tau/40) = %.3e, order %.2f\n", coarse, fine,
-              testing_support::observed_order(coarse, fine));
+  std::printf("measured oscillation full: error(tau/20) = %.3e, error(tau/40) = %.3e, order %.2f\n",
+              coarse, fine, testing_support::observed_order(coarse, fine));
   EXPECT_LT(fine, 2e-4) << coarse << " " << fine;
   EXPECT_GE(testing_support::observed_order(coarse, fine), 1.8) << coarse << " " << fine;
 }

@@ -26,8 +26,8 @@ struct ResidualTerms {
 template <class Slip, class SlipRate>
 ResidualTerms mre_residual(const MaxeyRileyCoefficients& c, double t,
                            std::complex<double> particle_acceleration,
-                           std::complex<double> fluid_acceleration, Slip&& slip, SlipRate&& slip_rate,
-                           std::complex<double> external_force) {
+                           std::complex<double> fluid_acceleration, Slip&& slip,
+                           SlipRate&& slip_rate, std::complex<double> external_force) {
   const double root_t = std::sqrt(t);
   // t − σ² = (√t − σ)(√t + σ), with √t − σ = `right` from the quadrature (no cancellation).
   const auto integrand = [&](double sigma, double right) {
@@ -40,8 +40,8 @@ ResidualTerms mre_residual(const MaxeyRileyCoefficients& c, double t,
   const std::complex<double> history = c.history * memory;
   ResidualTerms terms;
   terms.residual = inertia - pressure_and_added_mass - drag - history - external_force;
-  terms.largest_term = std::max({std::abs(inertia), std::abs(pressure_and_added_mass), std::abs(drag),
-                                 std::abs(history), std::abs(external_force)});
+  terms.largest_term = std::max({std::abs(inertia), std::abs(pressure_and_added_mass),
+                                 std::abs(drag), std::abs(history), std::abs(external_force)});
   return terms;
 }
 

@@ -3,8 +3,8 @@
 // docs/verification/reference.md can be reproduced with --gtest_output=json:<file>.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 #include <string>
 
 namespace riley::reference::testing {

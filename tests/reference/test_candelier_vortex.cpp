@@ -2,14 +2,14 @@
 // parameters of the Riley example (Daitche 2013; thesis §3.6.2).
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <cmath>
 #include <complex>
-#include <fmt/format.h>
 
+#include "core/error.hpp"
 #include "mpmath_values.hpp"
 #include "mre_residual.hpp"
 #include "record.hpp"
-#include "core/error.hpp"
 #include "reference/candelier_vortex.hpp"
 #include "reference/de_hoog_inversion.hpp"
 #include "reference/pole_subtraction.hpp"
@@ -20,7 +20,9 @@ namespace {
 using Complex = std::complex<double>;
 using LongComplex = std::complex<long double>;
 
-double relative_error(Complex value, Complex exact) { return std::abs(value - exact) / std::abs(exact); }
+double relative_error(Complex value, Complex exact) {
+  return std::abs(value - exact) / std::abs(exact);
+}
 
 TEST(CandelierVortex, MatchesMpmathTalbotInversion) {
   // mpmath inverts the transform, written out independently in the generator, by Talbot's method
@@ -30,11 +32,19 @@ TEST(CandelierVortex, MatchesMpmathTalbotInversion) {
   const CandelierSolution without(CandelierParameters{}, BassetHistory::neglected);
   testing::WorstError worst("worst_relative_error");
   for (const auto& entry : testing::candelier_values) {
-    EXPECT_LE(worst(relative_error(with.planar_position(entry.t), entry.position_with_history)), 1e-13) << entry.t;
-    EXPECT_LE(worst(relative_error(with.planar_velocity(entry.t), entry.velocity_with_history)), 1e-13) << entry.t;
-    EXPECT_LE(worst(relative_error(without.planar_position(entry.t), entry.position_without_history)), 1e-13)
+    EXPECT_LE(worst(relative_error(with.planar_position(entry.t), entry.position_with_history)),
+              1e-13)
         << entry.t;
-    EXPECT_LE(worst(relative_error(without.planar_velocity(entry.t), entry.velocity_without_history)), 1e-13)
+    EXPECT_LE(worst(relative_error(with.planar_velocity(entry.t), entry.velocity_with_history)),
+              1e-13)
+        << entry.t;
+    EXPECT_LE(
+        worst(relative_error(without.planar_position(entry.t), entry.position_without_history)),
+        1e-13)
+        << entry.t;
+    EXPECT_LE(
+        worst(relative_error(without.planar_velocity(entry.t), entry.velocity_without_history)),
+        1e-13)
         << entry.t;
   }
 }
@@ -83,37 +93,45 @@ TEST(CandelierVortex, DeHoogInversionOverTheFirstRevolutions) {
   const CandelierSolution with(CandelierParameters{}, BassetHistory::included);
   const auto& transform = with.planar_position_transform();
   const LaplaceTransform F = [&](LongComplex s) { return transform(s); };
-  const DeHoogOptions options{.terms = 40, .period_factor = 2.0, .tolerance = 1e-19, .abscissa = 0.035};
+  const DeHoogOptions options{
+      .terms = 40, .period_factor = 2.0, .tolerance = 1e-19, .abscissa = 0.035};
   testing::WorstError worst("worst_relative_error_up_to_t20");
   for (double t : {0.5, 2.0, 8.0, 20.0}) {
-    EXPECT_LE(worst(relative_error(de_hoog_inverse_complex(F, t, options), with.planar_position(t))), 1e-12) << t;
+    EXPECT_LE(
+        worst(relative_error(de_hoog_inverse_complex(F, t, options), with.planar_position(t))),
+        1e-12)
+        << t;
   }
   // Beyond a few revolutions the accuracy degrades (recorded, documented in de_hoog_inversion.hpp).
   for (double t : {30.0, 50.0, 100.0}) {
     RecordProperty(fmt::format("relative_error_t{:g}", t),
-                   fmt::format("{:.3g}", relative_error(de_hoog_inverse_complex(F, t, options), with.planar_position(t))));
+                   fmt::format("{:.3g}", relative_error(de_hoog_inverse_complex(F, t, options),
+                                                        with.planar_position(t))));
   }
 }
 
 TEST(CandelierVortex, SatisfiesTheMaxeyRileyEquationInTheTimeDomain) {
-  // Residual of M dV/dt = −(3/2) m_f Ω² Z + k g + C_B d/dt ∫ g/√(t−τ), g = iΩZ − V, with the history
-  // integral by quadrature of g' = iΩV − A: zero to rounding and quadrature accuracy (measured
-  // 3.3e-15 of the largest force); 1e-12.
+  // Residual of M dV/dt = −(3/2) m_f Ω² Z + k g + C_B d/dt ∫ g/√(t−τ), g = iΩZ − V, with the
+  // history integral by quadrature of g' = iΩV − A: zero to rounding and quadrature accuracy
+  // (measured 3.3e-15 of the largest force); 1e-12.
   const CandelierParameters parameters;
   for (BassetHistory history : {BassetHistory::included, BassetHistory::neglected}) {
     const CandelierSolution solution(parameters, history);
     const Complex i(0.0, 1.0);
     const double omega = parameters.rotation_rate;
-    const auto slip = [&](double tau) { return i * omega * solution.planar_position(tau) - solution.planar_velocity(tau); };
+    const auto slip = [&](double tau) {
+      return i * omega * solution.planar_position(tau) - solution.planar_velocity(tau);
+    };
     const auto slip_rate = [&](double tau) {
       return i * omega * solution.planar_velocity(tau) - solution.planar_acceleration(tau);
     };
-    testing::WorstError worst(history == BassetHistory::included ? "worst_relative_residual_with_history"
-                                                                 : "worst_relative_residual_without_history");
+    testing::WorstError worst(history == BassetHistory::included
+                                  ? "worst_relative_residual_with_history"
+                                  : "worst_relative_residual_without_history");
     for (double t : {0.01, 0.7, 6.0, 45.0, 100.0}) {
-      const auto terms = testing::mre_residual(solution.coefficients(), t, solution.planar_acceleration(t),
-                                               -omega * omega * solution.planar_position(t), slip, slip_rate,
-                                               Complex(0.0));
+      const auto terms = testing::mre_residual(
+          solution.coefficients(), t, solution.planar_acceleration(t),
+          -omega * omega * solution.planar_position(t), slip, slip_rate, Complex(0.0));
       EXPECT_LE(worst(terms.relative()), 1e-12) << "t = " << t;
     }
   }
@@ -143,7 +161,8 @@ TEST(CandelierVortex, LongTimeSpiralFollowsTheCharacteristicExponent) {
   }
   EXPECT_LT(previous, 1e-4);
   // Growth rate of the radius at late times: d ln r/dt → Re λ.
-  const double rate = (std::log(with.distance_from_axis(100.0)) - std::log(with.distance_from_axis(90.0))) / 10.0;
+  const double rate =
+      (std::log(with.distance_from_axis(100.0)) - std::log(with.distance_from_axis(90.0))) / 10.0;
   EXPECT_NEAR(rate, lambda.real(), 1e-6);
 }
 
@@ -156,7 +175,8 @@ TEST(CandelierVortex, HistorySlowsTheRadialMigration) {
   RecordProperty("r100_with_history", fmt::format("{:.15g}", r_with));
   RecordProperty("r100_without_history", fmt::format("{:.15g}", r_without));
   RecordProperty("growth_rate_with_history", fmt::format("{:.15g}", with.growth_exponent().real()));
-  RecordProperty("growth_rate_without_history", fmt::format("{:.15g}", without.growth_exponent().real()));
+  RecordProperty("growth_rate_without_history",
+                 fmt::format("{:.15g}", without.growth_exponent().real()));
   EXPECT_GT((r_without - r_with) / r_with, 14.0);
   // Values from the mpmath table (t = 100): r = |Z|, 31.1334943295... and 475.967285591...
   EXPECT_NEAR(r_with, 31.133494329515240279, 1e-11);

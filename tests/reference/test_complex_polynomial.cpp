@@ -32,7 +32,7 @@ TEST(ComplexPolynomial, ArithmeticAndDerivative) {
   EXPECT_EQ((p * q).degree(), 3);
   EXPECT_EQ((p - p).degree(), -1);
   const Complex x(0.3, -0.7);
-  EXPECT_NEAR(std::abs((p * q)(x) - p(x) * q(x)), 0.0, 1e-15);
+  EXPECT_NEAR(std::abs((p * q)(x)-p(x) * q(x)), 0.0, 1e-15);
   EXPECT_NEAR(std::abs(p.derivative()(x) - (Complex(0.0, 2.0) + 6.0 * x)), 0.0, 1e-15);
   EXPECT_NEAR(std::abs(p.shifted(2)(x) - x * x * p(x)), 0.0, 1e-15);
 }
@@ -40,8 +40,8 @@ TEST(ComplexPolynomial, ArithmeticAndDerivative) {
 TEST(ComplexPolynomial, RootsOfWellSeparatedComplexRoots) {
   // Roots of the size of Candelier's characteristic polynomial (complex, spread over a decade);
   // Aberth's iteration converges to ~1e-16 relative.
-  const std::vector<Complex> expected{{-0.75, -0.59}, {0.71, 0.68}, {-1.6, 1.1}, {-0.72, -1.2}, {5.0, 0.0},
-                                      {0.05, 0.0}};
+  const std::vector<Complex> expected{{-0.75, -0.59}, {0.71, 0.68}, {-1.6, 1.1},
+                                      {-0.72, -1.2},  {5.0, 0.0},   {0.05, 0.0}};
   const ComplexPolynomial p = from_roots(expected, Complex(2.0e-3, 1e-4));
   const auto roots = p.roots();
   ASSERT_EQ(roots.size(), expected.size());
@@ -55,8 +55,10 @@ TEST(ComplexPolynomial, DoubleRootIsFoundToSquareRootOfEpsilon) {
   ASSERT_EQ(roots.size(), 3u);
   int near_double = 0;
   for (const auto& r : roots) {
-    if (std::abs(r + 2.0) < 1e-8) ++near_double;
-    else EXPECT_NEAR(std::abs(r - 1.0), 0.0, 1e-15);
+    if (std::abs(r + 2.0) < 1e-8)
+      ++near_double;
+    else
+      EXPECT_NEAR(std::abs(r - 1.0), 0.0, 1e-15);
   }
   EXPECT_EQ(near_double, 2);
 }

@@ -14,7 +14,9 @@ namespace {
 
 using Complex = std::complex<double>;
 
-double relative_error(Complex value, Complex exact) { return std::abs(value - exact) / std::abs(exact); }
+double relative_error(Complex value, Complex exact) {
+  return std::abs(value - exact) / std::abs(exact);
+}
 
 // Tolerance: Weideman N = 40 and the continued fraction reach ~1e-15 (measured 1.2e-15 over the
 // table); in the lower half plane exp(−z²) is conditioned like |z|², so allow a few 1e-15 · |z|²
@@ -56,10 +58,13 @@ TEST(Faddeeva, SatisfiesItsDifferentialEquation) {
   for (Complex z : {Complex(0.5, 0.5), Complex(3.0, 0.2), Complex(7.999, 0.3), Complex(8.001, 0.3),
                     Complex(-5.0, 6.0), Complex(2.0, -1.0), Complex(0.0, 8.0)}) {
     const double h = 1e-3;
-    const Complex derivative = (faddeeva_w(z - 2.0 * h) - 8.0 * faddeeva_w(z - h) + 8.0 * faddeeva_w(z + h) -
-                                faddeeva_w(z + 2.0 * h)) / (12.0 * h);
+    const Complex derivative = (faddeeva_w(z - 2.0 * h) - 8.0 * faddeeva_w(z - h) +
+                                8.0 * faddeeva_w(z + h) - faddeeva_w(z + 2.0 * h)) /
+                               (12.0 * h);
     const Complex exact = -2.0 * z * faddeeva_w(z) + two_i_over_root_pi;
-    EXPECT_LE(std::abs(derivative - exact), 1e-9 * std::max(std::abs(exact), std::abs(faddeeva_w(z)))) << z;
+    EXPECT_LE(std::abs(derivative - exact),
+              1e-9 * std::max(std::abs(exact), std::abs(faddeeva_w(z))))
+        << z;
   }
 }
 

@@ -7,11 +7,11 @@
 #include <functional>
 #include <numbers>
 
+#include "record.hpp"
 #include "reference/de_hoog_inversion.hpp"
 #include "reference/faddeeva.hpp"
 #include "reference/pole_subtraction.hpp"
 #include "reference/talbot_inversion.hpp"
-#include "record.hpp"
 
 namespace riley::reference {
 namespace {
@@ -36,7 +36,8 @@ std::vector<TransformPair> pairs() {
       {"1/sqrt(s)", [](LongComplex s) { return 1.0L / std::sqrt(s); },
        [](double t) { return 1.0 / std::sqrt(std::numbers::pi * t); }},
       {"1/s^2", [](LongComplex s) { return 1.0L / (s * s); }, [](double t) { return t; }},
-      {"1/(sqrt(s)(sqrt(s)+a))", [=](LongComplex s) { return 1.0L / (std::sqrt(s) * (std::sqrt(s) + a)); },
+      {"1/(sqrt(s)(sqrt(s)+a))",
+       [=](LongComplex s) { return 1.0L / (std::sqrt(s) * (std::sqrt(s) + a)); },
        [](double t) { return erfcx(std::complex<double>(0.7 * std::sqrt(t), 0.0)).real(); }},
       {"exp(-k sqrt(s))/s", [=](LongComplex s) { return std::exp(-k * std::sqrt(s)) / s; },
        [](double t) { return std::erfc(1.3 / (2.0 * std::sqrt(t))); }},
@@ -52,9 +53,9 @@ std::vector<TransformPair> pairs() {
 
 // Both methods in long double reach ~1e-13 on these pairs (measured); 1e-10 is the requirement
 // for the reference solutions and leaves a margin of ~1000 for other parameters. The error is
-// relative to max(|f(t)|, |f(1)|): where f has decayed by e^{−70} (e^{−0.7t} at t = 100), or not yet
-// risen (erfc(k/2√t) ≈ 1e-196 at t = 1e-3), only the absolute error on the function's scale means
-// anything.
+// relative to max(|f(t)|, |f(1)|): where f has decayed by e^{−70} (e^{−0.7t} at t = 100), or not
+// yet risen (erfc(k/2√t) ≈ 1e-196 at t = 1e-3), only the absolute error on the function's scale
+// means anything.
 constexpr double required_accuracy = 1e-10;
 
 double error_scale(const TransformPair& pair, double t) {
@@ -68,7 +69,8 @@ TEST(TalbotInversion, KnownPairs) {
       const double exact = pair.inverse(t);
       const double value = talbot_inverse(pair.transform, t);
       worst(std::abs(value - exact) / error_scale(pair, t));
-      EXPECT_LE(std::abs(value - exact), required_accuracy * error_scale(pair, t)) << pair.name << " t = " << t;
+      EXPECT_LE(std::abs(value - exact), required_accuracy * error_scale(pair, t))
+          << pair.name << " t = " << t;
     }
   }
 }
@@ -80,7 +82,8 @@ TEST(DeHoogInversion, KnownPairs) {
       const double exact = pair.inverse(t);
       const double value = de_hoog_inverse(pair.transform, t);
       worst(std::abs(value - exact) / error_scale(pair, t));
-      EXPECT_LE(std::abs(value - exact), required_accuracy * error_scale(pair, t)) << pair.name << " t = " << t;
+      EXPECT_LE(std::abs(value - exact), required_accuracy * error_scale(pair, t))
+          << pair.name << " t = " << t;
     }
   }
 }
@@ -90,8 +93,10 @@ TEST(TalbotInversion, ShiftHandlesAGrowingExponential) {
   const LaplaceTransform F = [](LongComplex s) { return 1.0L / (s - 0.5L); };
   for (double t : {1.0, 10.0, 40.0}) {
     const double exact = std::exp(0.5 * t);
-    EXPECT_LE(std::abs(talbot_inverse(F, t, {.nodes = 24, .shift = 0.5}) - exact), required_accuracy * exact);
-    EXPECT_LE(std::abs(de_hoog_inverse(F, t, {.abscissa = 0.5}) - exact), required_accuracy * exact);
+    EXPECT_LE(std::abs(talbot_inverse(F, t, {.nodes = 24, .shift = 0.5}) - exact),
+              required_accuracy * exact);
+    EXPECT_LE(std::abs(de_hoog_inverse(F, t, {.abscissa = 0.5}) - exact),
+              required_accuracy * exact);
   }
 }
 
@@ -125,7 +130,8 @@ TEST(PoleSubtraction, LongOscillatingSignalWithBranchPoint) {
   // remainder has only the branch cut.
   const LongComplex p(0.03L, 0.97L);
   const LaplaceTransform F = [=](LongComplex s) {
-    return 1.0L / (std::sqrt(s) * (std::sqrt(s) + 0.7L)) + 1.0L / (s - p) + 1.0L / (s - std::conj(p));
+    return 1.0L / (std::sqrt(s) * (std::sqrt(s) + 0.7L)) + 1.0L / (s - p) +
+           1.0L / (s - std::conj(p));
   };
   const std::vector<SimplePole> poles{locate_simple_pole(F, {0.0, 1.0}, 0.3),
                                       locate_simple_pole(F, {0.0, -1.0}, 0.3)};

@@ -85,12 +85,12 @@ std::vector<double> taylor_at_zero(const SqrtRationalTransform& F, int n) {
 
 TEST(OscillatingFlow, TransientDecaysAlgebraicallyWithHistory) {
   // Large-t behaviour of v − v_∞ from the expansion of v̂ at s = 0 in powers of q = √s (the poles
-  // ±iω only contribute integer powers of s): r_1 q ↔ −r_1/(2√π) t^{−3/2}, r_3 q³ ↔ 3r_3/(4√π) t^{−5/2}.
-  // From rest with φ = 0, v̂ = H(s) û(s) and H = 1 + O(s): r_1 = 0 and the transient decays like
-  // t^{−5/2}; with a phase (u(0) ≠ 0) r_1 ≠ 0 and it decays like t^{−3/2}. Observed orders from t
-  // and 4t (measured 2.506/2.503 and 1.502/1.501 at t/τ = 100/200: corrections O(τ/t)); amplitudes
-  // to O(τ/t). Later times are not usable for φ = 0: the transient (~1e-11 U at 1600 τ) drowns in
-  // the rounding of the phase ωt ~ 1e4 of the periodic part.
+  // ±iω only contribute integer powers of s): r_1 q ↔ −r_1/(2√π) t^{−3/2}, r_3 q³ ↔ 3r_3/(4√π)
+  // t^{−5/2}. From rest with φ = 0, v̂ = H(s) û(s) and H = 1 + O(s): r_1 = 0 and the transient
+  // decays like t^{−5/2}; with a phase (u(0) ≠ 0) r_1 ≠ 0 and it decays like t^{−3/2}. Observed
+  // orders from t and 4t (measured 2.506/2.503 and 1.502/1.501 at t/τ = 100/200: corrections
+  // O(τ/t)); amplitudes to O(τ/t). Later times are not usable for φ = 0: the transient (~1e-11 U at
+  // 1600 τ) drowns in the rounding of the phase ωt ~ 1e4 of the periodic part.
   for (double phase : {0.0, 0.9}) {
     OscillatingFlowParameters p = glass_bead(5.0);
     p.phase = phase;
@@ -105,12 +105,15 @@ TEST(OscillatingFlow, TransientDecaysAlgebraicallyWithHistory) {
       return from_phase ? -r[1] * U / (2.0 * root_pi) * std::pow(t, -1.5)
                         : 3.0 * r[3] * U / (4.0 * root_pi) * std::pow(t, -2.5);
     };
-    const auto transient = [&](double t) { return solution.velocity(t).x() - solution.periodic_velocity(t).x(); };
+    const auto transient = [&](double t) {
+      return solution.velocity(t).x() - solution.periodic_velocity(t).x();
+    };
     const double tau = solution.coefficients().response_time();
     for (double t : {100.0 * tau, 200.0 * tau}) {
       const double order = std::log(transient(t) / transient(4.0 * t)) / std::log(4.0);
       EXPECT_NEAR(order, expected_order, 0.01) << "phase " << phase << " t/tau " << t / tau;
-      EXPECT_NEAR(transient(t) / asymptote(t), 1.0, 0.02) << "phase " << phase << " t/tau " << t / tau;
+      EXPECT_NEAR(transient(t) / asymptote(t), 1.0, 0.02)
+          << "phase " << phase << " t/tau " << t / tau;
     }
   }
 }
@@ -126,15 +129,19 @@ TEST(OscillatingFlow, NeutrallyBuoyantSphereReleasedWithTheFluidFollowsIt) {
     EXPECT_LE(std::abs(solution.response_factor() - 1.0), 1e-15);
     for (double t : {0.01, 0.5, 7.0, 60.0}) {
       // Rounding in the six partial-fraction terms, ~1e-14 of U (measured 3.5e-14 at t = 60).
-      EXPECT_LE((solution.velocity(t) - oscillating_fluid_velocity(p, t)).norm(), 1e-13 * p.amplitude.norm()) << t;
+      EXPECT_LE((solution.velocity(t) - oscillating_fluid_velocity(p, t)).norm(),
+                1e-13 * p.amplitude.norm())
+          << t;
     }
   }
 }
 
 TEST(OscillatingFlow, ResponseFactorLimits) {
-  // Slow oscillation: the particle follows the fluid (H → 1); fast: H → (3/2) m_f/M = 3ρ_f/(2ρ_p + ρ_f).
-  // Deviations are O(√(ωτ)) with history (O(ωτ) without), so ωτ = 1e-8 and 1e8 give ~1e-4.
-  const double tau = OscillatingFlowSolution(glass_bead(1.0), BassetHistory::included).coefficients().response_time();
+  // Slow oscillation: the particle follows the fluid (H → 1); fast: H → (3/2) m_f/M = 3ρ_f/(2ρ_p +
+  // ρ_f). Deviations are O(√(ωτ)) with history (O(ωτ) without), so ωτ = 1e-8 and 1e8 give ~1e-4.
+  const double tau = OscillatingFlowSolution(glass_bead(1.0), BassetHistory::included)
+                         .coefficients()
+                         .response_time();
   const OscillatingFlowSolution slow(glass_bead(1e-8 / tau), BassetHistory::included);
   const OscillatingFlowSolution fast(glass_bead(1e8 / tau), BassetHistory::included);
   EXPECT_NEAR(std::abs(slow.response_factor() - 1.0), 0.0, 1e-3);
@@ -153,17 +160,20 @@ TEST(OscillatingFlow, SatisfiesTheMaxeyRileyEquationInTheTimeDomain) {
   p.phase = 0.9;
   p.initial_velocity = Vec3(-0.01, 0.0, 0.0);
   for (BassetHistory history : {BassetHistory::included, BassetHistory::neglected}) {
-    testing::WorstError worst(history == BassetHistory::included ? "worst_relative_residual_with_history"
-                                                                 : "worst_relative_residual_without_history");
+    testing::WorstError worst(history == BassetHistory::included
+                                  ? "worst_relative_residual_with_history"
+                                  : "worst_relative_residual_without_history");
     const OscillatingFlowSolution solution(p, history);
     const double omega = p.angular_frequency;
     const auto u = [&](double t) { return oscillating_fluid_velocity(p, t).x(); };
-    const auto du = [&](double t) { return p.amplitude.x() * omega * std::cos(omega * t + p.phase); };
+    const auto du = [&](double t) {
+      return p.amplitude.x() * omega * std::cos(omega * t + p.phase);
+    };
     const auto slip = [&](double t) { return Complex(u(t) - solution.velocity(t).x()); };
     const auto slip_rate = [&](double t) { return Complex(du(t) - solution.acceleration(t).x()); };
     for (double t : {0.003, 0.2, 1.5, 12.0}) {
-      const auto terms = testing::mre_residual(solution.coefficients(), t, solution.acceleration(t).x(), du(t),
-                                               slip, slip_rate, 0.0);
+      const auto terms = testing::mre_residual(
+          solution.coefficients(), t, solution.acceleration(t).x(), du(t), slip, slip_rate, 0.0);
       EXPECT_LE(worst(terms.relative()), 1e-12) << "t = " << t;
     }
   }

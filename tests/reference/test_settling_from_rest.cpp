@@ -46,7 +46,8 @@ TEST(Settling, MatchesMpmathTalbotInversion) {
     p.kinematic_viscosity = entry.kinematic_viscosity;
     const SettlingSolution solution(p, BassetHistory::included);
     auto& worst = entry.particle_density == 625.0 ? double_root : simple;
-    worst(std::abs(solution.gravity_response(entry.t) - entry.gravity_response) / std::abs(entry.gravity_response));
+    worst(std::abs(solution.gravity_response(entry.t) - entry.gravity_response) /
+          std::abs(entry.gravity_response));
     worst(std::abs(solution.impulse_response(entry.t) - entry.impulse_response));
     EXPECT_NEAR(solution.gravity_response(entry.t), entry.gravity_response,
                 1e-12 * std::abs(entry.gravity_response) + 2e-13)
@@ -66,7 +67,8 @@ TEST(Settling, WithoutHistoryTheLaplaceSolutionIsTheExponential) {
   const double tau = solution.coefficients().response_time();
   for (double t : {0.0, 0.01 * tau, tau, 5.0 * tau, 40.0 * tau}) {
     const Vec3 exact = settling_velocity_without_history_closed_form(p, t);
-    EXPECT_LE((solution.velocity(t) - exact).norm(), 1e-14 * solution.terminal_velocity().norm()) << t;
+    EXPECT_LE((solution.velocity(t) - exact).norm(), 1e-14 * solution.terminal_velocity().norm())
+        << t;
   }
   // Displacement: x(t) = v_T t + (v0 − v_T) τ (1 − e^{−t/τ}).
   const double t = 3.0 * tau;
@@ -92,10 +94,12 @@ TEST(Settling, BassetAlgebraicApproachToTerminalVelocity) {
   const SettlingSolution solution(p, BassetHistory::included);
   const auto& c = solution.coefficients();
   const double beta = c.history_sqrt_s / c.drag, mu = c.effective_mass / c.drag;
-  EXPECT_NEAR(beta / std::sqrt(std::numbers::pi), p.radius / std::sqrt(std::numbers::pi * p.kinematic_viscosity), 1e-15);
+  EXPECT_NEAR(beta / std::sqrt(std::numbers::pi),
+              p.radius / std::sqrt(std::numbers::pi * p.kinematic_viscosity), 1e-15);
   const auto remainder = [&](double t) {
     return solution.gravity_response(t) - 1.0 + beta / std::sqrt(std::numbers::pi * t) -
-           (beta * beta * beta - 2.0 * beta * mu) / (2.0 * std::sqrt(std::numbers::pi)) * std::pow(t, -1.5);
+           (beta * beta * beta - 2.0 * beta * mu) / (2.0 * std::sqrt(std::numbers::pi)) *
+               std::pow(t, -1.5);
   };
   const double tau = c.response_time();
   for (double t : {200.0 * tau, 800.0 * tau}) {
@@ -105,7 +109,8 @@ TEST(Settling, BassetAlgebraicApproachToTerminalVelocity) {
   // Without history the approach is exponential: at t = 40 τ_p nothing is left (e^{−40}).
   const SettlingSolution without(p, BassetHistory::neglected);
   EXPECT_NEAR(without.gravity_response(40.0 * tau), 1.0, 1e-15);
-  EXPECT_GT(1.0 - solution.gravity_response(40.0 * tau), 0.1 * beta / std::sqrt(std::numbers::pi * 40.0 * tau));
+  EXPECT_GT(1.0 - solution.gravity_response(40.0 * tau),
+            0.1 * beta / std::sqrt(std::numbers::pi * 40.0 * tau));
 }
 
 TEST(Settling, ImpulsiveStartDecaysLikeTMinusThreeHalves) {
@@ -163,16 +168,18 @@ TEST(Settling, SatisfiesTheMaxeyRileyEquationInTheTimeDomain) {
     p.particle_density = density;
     p.initial_velocity = Vec3(0.0, 0.0, 0.02);  // an upward throw: impulse and gravity parts
     for (BassetHistory history : {BassetHistory::included, BassetHistory::neglected}) {
-      testing::WorstError worst(fmt::format("worst_relative_residual_rho{:g}_{}", density,
-                                            history == BassetHistory::included ? "with" : "without"));
+      testing::WorstError worst(
+          fmt::format("worst_relative_residual_rho{:g}_{}", density,
+                      history == BassetHistory::included ? "with" : "without"));
       const SettlingSolution solution(p, history);
       const auto& c = solution.coefficients();
       const double tau = c.response_time();
       const auto slip = [&](double tau_) { return Complex(-solution.velocity(tau_).z()); };
       const auto slip_rate = [&](double tau_) { return Complex(-solution.acceleration(tau_).z()); };
       for (double t : {0.05 * tau, tau, 8.0 * tau, 100.0 * tau}) {
-        const auto terms = testing::mre_residual(c, t, solution.acceleration(t).z(), 0.0, slip, slip_rate,
-                                                 (c.particle_mass - c.fluid_mass) * p.gravity.z());
+        const auto terms =
+            testing::mre_residual(c, t, solution.acceleration(t).z(), 0.0, slip, slip_rate,
+                                  (c.particle_mass - c.fluid_mass) * p.gravity.z());
         EXPECT_LE(worst(terms.relative()), 1e-12) << density << " t/tau = " << t / tau;
       }
     }
@@ -181,7 +188,8 @@ TEST(Settling, SatisfiesTheMaxeyRileyEquationInTheTimeDomain) {
 
 TEST(Settling, EnergyBalance) {
   // Work of weight minus buoyancy = ½ M v² + drag dissipation k ∫ v² + history dissipation, the
-  // last one zero without history and positive with it (the half-derivative is a positive operator).
+  // last one zero without history and positive with it (the half-derivative is a positive
+  // operator).
   const SettlingParameters p = glass_bead();
   for (BassetHistory history : {BassetHistory::neglected, BassetHistory::included}) {
     const SettlingSolution solution(p, history);
@@ -190,8 +198,9 @@ TEST(Settling, EnergyBalance) {
     const double weight = (c.particle_mass - c.fluid_mass) * p.gravity.z();
     const double work = weight * solution.position(t).z();
     const double kinetic = 0.5 * c.effective_mass * solution.velocity(t).squaredNorm();
-    const double drag = c.drag * testing::tanh_sinh(
-                                     [&](double x, double) { return solution.velocity(x).squaredNorm(); }, t);
+    const double drag =
+        c.drag *
+        testing::tanh_sinh([&](double x, double) { return solution.velocity(x).squaredNorm(); }, t);
     const double history_dissipation = work - kinetic - drag;
     if (history == BassetHistory::neglected) {
       EXPECT_NEAR(history_dissipation, 0.0, 1e-12 * work);

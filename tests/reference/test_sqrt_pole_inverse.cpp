@@ -54,10 +54,12 @@ TEST(SqrtPoleInverse, IntegratesTheLowerOrder) {
     const double h = 1e-5 * t;
     for (int m = 0; m <= 2; ++m) {
       const Complex derivative =
-          (sqrt_pole_inverse(alpha, t + h, m + 1) - sqrt_pole_inverse(alpha, t - h, m + 1)) / (2.0 * h);
+          (sqrt_pole_inverse(alpha, t + h, m + 1) - sqrt_pole_inverse(alpha, t - h, m + 1)) /
+          (2.0 * h);
       Complex lower = sqrt_pole_inverse(alpha, t, m);
       if (m == 0) lower += 1.0 / std::sqrt(std::numbers::pi * t);
-      EXPECT_LE(std::abs(derivative - lower), 1e-8 * std::abs(lower)) << "t = " << t << " m = " << m;
+      EXPECT_LE(std::abs(derivative - lower), 1e-8 * std::abs(lower))
+          << "t = " << t << " m = " << m;
     }
   }
 }

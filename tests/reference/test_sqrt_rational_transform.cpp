@@ -22,7 +22,8 @@ LaplaceTransform as_transform(const SqrtRationalTransform& F) {
 // A settling-like denominator with complex roots in the left half q-plane (no poles on the
 // principal sheet) and a numerator with a 1/s term: f(t) real, continuous, f(0) = 0.5.
 SqrtRationalTransform example() {
-  const ComplexPolynomial P{Complex(2.0), Complex(1.5), Complex(1.0), Complex(0.3)};  // 0.3q³+q²+1.5q+2
+  const ComplexPolynomial P{Complex(2.0), Complex(1.5), Complex(1.0),
+                            Complex(0.3)};  // 0.3q³+q²+1.5q+2
   return SqrtRationalTransform(P, {ComplexPolynomial{Complex(0.7), Complex(0.15)},
                                    ComplexPolynomial{Complex(1.0), Complex(-0.4)}});
 }
@@ -45,7 +46,8 @@ TEST(SqrtRationalTransform, InitialValueAndSingularity) {
   EXPECT_NEAR(std::abs(F.initial_value() - Complex(0.5)), 0.0, 1e-16);
   EXPECT_NEAR(std::abs(F.inverse(1e-12) - F.initial_value()), 0.0, 1e-5);  // f − f(0) = O(√t)
   // 1/(√s + 1) ↔ 1/√(πt) − e^{t} erfc(√t): singular coefficient 1.
-  const SqrtRationalTransform G(ComplexPolynomial{Complex(1.0), Complex(1.0)}, {ComplexPolynomial{Complex(1.0)}});
+  const SqrtRationalTransform G(ComplexPolynomial{Complex(1.0), Complex(1.0)},
+                                {ComplexPolynomial{Complex(1.0)}});
   EXPECT_EQ(G.singular_coefficient(), Complex(1.0));
   EXPECT_THROW(G.initial_value(), std::domain_error);
 }
@@ -68,10 +70,11 @@ TEST(SqrtRationalTransform, DerivativeAndAntiderivativeAreConsistent) {
 TEST(SqrtRationalTransform, DoubleRootIsHandledByTheClusterContour) {
   // P = (q + 1)² (q + 3) has a double root. The cluster contour must give the same f as the
   // numerical inversion and as the (continuous) limit of nearby simple-root denominators.
-  const ComplexPolynomial double_root =
-      ComplexPolynomial{Complex(1.0), Complex(1.0)} * ComplexPolynomial{Complex(1.0), Complex(1.0)} *
-      ComplexPolynomial{Complex(3.0), Complex(1.0)};
-  const SqrtRationalTransform F(double_root, {ComplexPolynomial{}, ComplexPolynomial{Complex(2.0)}});
+  const ComplexPolynomial double_root = ComplexPolynomial{Complex(1.0), Complex(1.0)} *
+                                        ComplexPolynomial{Complex(1.0), Complex(1.0)} *
+                                        ComplexPolynomial{Complex(3.0), Complex(1.0)};
+  const SqrtRationalTransform F(double_root,
+                                {ComplexPolynomial{}, ComplexPolynomial{Complex(2.0)}});
   for (double t : {0.01, 0.5, 3.0, 30.0}) {
     const double exact = talbot_inverse(as_transform(F), t);
     EXPECT_NEAR(F.inverse(t).real(), exact, 1e-11 * std::abs(exact)) << t;
@@ -86,7 +89,8 @@ TEST(SqrtRationalTransform, DoubleRootIsHandledByTheClusterContour) {
 
 TEST(SqrtRationalTransform, RejectsImproperFractions) {
   const ComplexPolynomial P{Complex(1.0), Complex(1.0)};
-  EXPECT_THROW(SqrtRationalTransform(P, {ComplexPolynomial{Complex(1.0), Complex(1.0)}}), std::invalid_argument);
+  EXPECT_THROW(SqrtRationalTransform(P, {ComplexPolynomial{Complex(1.0), Complex(1.0)}}),
+               std::invalid_argument);
 }
 
 }  // namespace

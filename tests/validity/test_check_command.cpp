@@ -4,9 +4,9 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <numbers>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "app/check_command.hpp"
@@ -55,11 +55,11 @@ TEST(CheckCommand, CandelierExample) {
 TEST(CheckCommand, CellularFlowExampleWithHistoryOff) {
   // The case run without history (--set forces.history.method=none): the report flags it.
   const std::vector<std::string> off{"forces.history.method=none"};
-  const auto reports = reports_of(
-      io::CaseFile::load(source_dir() / "examples/cellular_flow/case.toml", off));
+  const auto reports =
+      reports_of(io::CaseFile::load(source_dir() / "examples/cellular_flow/case.toml", off));
   ASSERT_EQ(reports.size(), 1u);
   const validity::Report& r = reports[0];
-  EXPECT_EQ(*r.input.particle.count, 10000.0);  // the 100 × 100 lattice
+  EXPECT_EQ(*r.input.particle.count, 10000.0);             // the 100 × 100 lattice
   EXPECT_NEAR(r.numbers_used.slip.settling, 0.172, 5e-4);  // Table 3.1's W_ter
   const validity::ForceVerdict& history = r.verdict(validity::Force::history);
   EXPECT_FALSE(history.enabled);
@@ -72,12 +72,11 @@ TEST(CheckCommand, CellularFlowExampleWithHistoryOff) {
 TEST(CheckCommand, ValidityKeysReplaceTheFlowScales) {
   // The cellular case with [validity] keys: U, L given (T = L/U), the depth of the 2D box as
   // a volume ((2π × 0.1)² × 0.01 m³), a slip and a temperature.
-  const std::vector<std::string> keys{
-      "validity.velocity_scale=0.1", "validity.length_scale=0.05",
-      "validity.domain_volume=0.003947841760435743", "validity.temperature=280",
-      "validity.slip_velocity=0.05"};
-  const auto reports = reports_of(
-      io::CaseFile::load(source_dir() / "examples/cellular_flow/case.toml", keys));
+  const std::vector<std::string> keys{"validity.velocity_scale=0.1", "validity.length_scale=0.05",
+                                      "validity.domain_volume=0.003947841760435743",
+                                      "validity.temperature=280", "validity.slip_velocity=0.05"};
+  const auto reports =
+      reports_of(io::CaseFile::load(source_dir() / "examples/cellular_flow/case.toml", keys));
   const validity::Report& r = reports[0];
   EXPECT_EQ(r.input.flow.velocity, 0.1);
   EXPECT_EQ(r.input.flow.length, 0.05);
@@ -87,7 +86,8 @@ TEST(CheckCommand, ValidityKeysReplaceTheFlowScales) {
   // Re_p = a W/ν = 3.9685e-4 × 0.05/1e-6 = 19.8425.
   EXPECT_NEAR(*r.criterion(validity::CriterionId::particle_reynolds).value, 19.8425, 1e-9);
   // α_p = 1e4 × (4/3)π (3.9685e-4)³/0.0039478 = 6.627e-4.
-  const double alpha = 1e4 * 4.0 / 3.0 * std::numbers::pi * std::pow(3.9685e-4, 3) / 0.003947841760435743;
+  const double alpha =
+      1e4 * 4.0 / 3.0 * std::numbers::pi * std::pow(3.9685e-4, 3) / 0.003947841760435743;
   EXPECT_NEAR(*r.criterion(validity::CriterionId::solid_fraction).value, alpha, alpha * 1e-12);
 }
 

@@ -53,7 +53,7 @@ TEST_F(SandGrainCriteria, TableTwoTwoRows) {
   const Criterion& spin = r.criterion(CriterionId::rotation_reynolds);
   expect_value(spin, 2e-4, Status::holds);
   EXPECT_NEAR(*spin.error, 2e-4 / 6, 1e-15);
-  EXPECT_EQ(r.criterion(CriterionId::nonsphericity).status, Status::unknown);  // not given
+  EXPECT_EQ(r.criterion(CriterionId::nonsphericity).status, Status::unknown);   // not given
   EXPECT_EQ(r.criterion(CriterionId::knudsen).status, Status::not_applicable);  // liquid
   // Brownian displacement is 20 % of the tiny inertial drift: fails δ/δ_f < 0.01 ...
   expect_value(r.criterion(CriterionId::brownian_drift), 0.199818, Status::fails);
@@ -99,13 +99,12 @@ TEST(Criteria, UnknownAndNotApplicableRows) {
   EXPECT_EQ(r.criterion(CriterionId::solid_fraction).status, Status::unknown);
   EXPECT_EQ(r.criterion(CriterionId::collisions).status, Status::unknown);
   EXPECT_EQ(r.mre_validity, Status::unknown);  // nothing fails, α_p unknown
-  in.particle.count = 1;                        // an isolated particle: no neighbours
+  in.particle.count = 1;                       // an isolated particle: no neighbours
   const Report single = assess(in);
   EXPECT_EQ(single.criterion(CriterionId::solid_fraction).status, Status::not_applicable);
   EXPECT_EQ(single.criterion(CriterionId::collisions).status, Status::not_applicable);
   in.gravity = 0;  // no settling: no Péclet row
-  EXPECT_EQ(assess(in).criterion(CriterionId::brownian_settling).status,
-            Status::not_applicable);
+  EXPECT_EQ(assess(in).criterion(CriterionId::brownian_settling).status, Status::not_applicable);
 }
 
 TEST(Criteria, GivenSlipVelocityIsUsedForTheParticleReynoldsNumber) {

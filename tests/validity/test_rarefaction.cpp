@@ -29,8 +29,8 @@ TEST(Rarefaction, DragErrorFollowsFromTheDragRatio) {
 TEST(Rarefaction, OnePercentBoundOfEquationTwoSixtyFour) {
   // Kn = 0.01 on typical surfaces: E = 0.015/1.045 = 1.44 % ("one percent error bound", Eq. 2.64);
   // polished surfaces reach ~1 % already at Kn = 1e-3: 0.009/1.027 = 0.88 %.
-  EXPECT_NEAR(slip_drag_error(inverse_slip_coefficient(0.01, typical_accommodation)),
-              0.015 / 1.045, 1e-15);
+  EXPECT_NEAR(slip_drag_error(inverse_slip_coefficient(0.01, typical_accommodation)), 0.015 / 1.045,
+              1e-15);
   EXPECT_NEAR(slip_drag_error(inverse_slip_coefficient(1e-3, polished_accommodation)),
               0.009 / 1.027, 1e-15);
 }

@@ -117,12 +117,18 @@ class JsonChecker {
           skip();
           return value();
         });
-      case '[': return sequence('[', ']', [&] { return value(); });
-      case '"': return string();
-      case 't': return literal("true");
-      case 'f': return literal("false");
-      case 'n': return literal("null");
-      default: return number();
+      case '[':
+        return sequence('[', ']', [&] { return value(); });
+      case '"':
+        return string();
+      case 't':
+        return literal("true");
+      case 'f':
+        return literal("false");
+      case 'n':
+        return literal("null");
+      default:
+        return number();
     }
   }
   const std::string& s_;
@@ -162,19 +168,17 @@ TEST(RenderJson, ValidAndComplete) {
     const std::string json = render_json(r);
     EXPECT_TRUE(JsonChecker(json).valid()) << json;
     for (const ForceVerdict& v : r.verdicts) {
-      EXPECT_NE(json.find(fmt::format("\"force\":\"{}\"", force_name(v.force))),
-                std::string::npos);
+      EXPECT_NE(json.find(fmt::format("\"force\":\"{}\"", force_name(v.force))), std::string::npos);
     }
     for (const Criterion& c : r.criteria) {
       EXPECT_NE(json.find(fmt::format("\"id\":\"{}\"", criterion_key(c.id))), std::string::npos);
     }
   }
   const std::string marine = render_json(assess(test::marine_rain_cellular_flow()));
-  EXPECT_NE(marine.find(R"("force":"history","enabled":true,"model":"basset")"),
-            std::string::npos);
+  EXPECT_NE(marine.find(R"("force":"history","enabled":true,"model":"basset")"), std::string::npos);
   EXPECT_NE(marine.find(R"("importance":"needed","validity":"fails")"), std::string::npos);
-  const std::string both = render_json(std::vector<Report>{assess(test::candelier_vortex()),
-                                                           assess(test::candelier_vortex())});
+  const std::string both = render_json(
+      std::vector<Report>{assess(test::candelier_vortex()), assess(test::candelier_vortex())});
   EXPECT_TRUE(JsonChecker(both).valid());
 }
 

@@ -49,12 +49,11 @@ TEST(SettlingCoefficient, ZaichikAlipchenkovWithNonLocalDiffusion) {
 }
 
 TEST(SettlingCoefficient, ClosedFormMatchesQuadrature) {
-  for (const auto& [rdf, ratio] : {std::pair{zaichik_alipchenkov_rdf(0.05), 0.05},
-                                   std::pair{ireland_rdf(0.3), 0.1},
-                                   std::pair{ireland_rdf(0.5), 0.1},   // c1 > 2
-                                   std::pair{ireland_rdf(1.0), 0.01},  // c1 ≈ 4.9
-                                   std::pair{RdfPowerLaw{1.7, 2.0}, 0.1},
-                                   std::pair{RdfPowerLaw{1.7, 2.0 + 1e-10}, 0.1}}) {
+  for (const auto& [rdf, ratio] :
+       {std::pair{zaichik_alipchenkov_rdf(0.05), 0.05}, std::pair{ireland_rdf(0.3), 0.1},
+        std::pair{ireland_rdf(0.5), 0.1},   // c1 > 2
+        std::pair{ireland_rdf(1.0), 0.01},  // c1 ≈ 4.9
+        std::pair{RdfPowerLaw{1.7, 2.0}, 0.1}, std::pair{RdfPowerLaw{1.7, 2.0 + 1e-10}, 0.1}}) {
     const double exact = clustering_settling_coefficient(rdf, ratio);
     EXPECT_NEAR(exact, settling_by_quadrature(rdf, ratio), 1e-9 * exact)
         << "c0 = " << rdf.c0 << ", c1 = " << rdf.c1 << ", a/eta = " << ratio;

@@ -7,7 +7,9 @@
 
 namespace riley::particles {
 
-std::string_view drag_law_name(DragLaw law) { return flows::name_of(law, drag_law_names); }
+std::string_view drag_law_name(DragLaw law) {
+  return flows::name_of(law, drag_law_names);
+}
 
 DragLaw drag_law_from_name(std::string_view name) {
   return flows::enum_from_name<DragLaw>(name, drag_law_names, "drag law");
@@ -15,13 +17,13 @@ DragLaw drag_law_from_name(std::string_view name) {
 
 void validate(const ParticleShape& shape) {
   if (!(shape.sphericity > 0.0 && shape.sphericity <= 1.0)) {
-    throw core::InputError("", fmt::format("particle sphericity must be in (0, 1] (got {})",
-                                           shape.sphericity));
+    throw core::InputError(
+        "", fmt::format("particle sphericity must be in (0, 1] (got {})", shape.sphericity));
   }
   if (!(shape.projected_to_volume_diameter > 0.0) ||
       !std::isfinite(shape.projected_to_volume_diameter)) {
-    throw core::InputError("", fmt::format("d_n/d_v must be positive (got {})",
-                                           shape.projected_to_volume_diameter));
+    throw core::InputError(
+        "", fmt::format("d_n/d_v must be positive (got {})", shape.projected_to_volume_diameter));
   }
 }
 

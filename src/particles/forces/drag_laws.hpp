@@ -35,7 +35,9 @@ struct DragModel {
 };
 
 // Stokes (1851): f = 1, C_D = 24 / Re_d.
-inline double stokes_drag_correction(double) { return 1.0; }
+inline double stokes_drag_correction(double) {
+  return 1.0;
+}
 
 // Schiller & Naumann (1933), sphere: C_D = (24/Re_d)(1 + 0.15 Re_d^0.687) for Re_d ≤ 1000 and
 // C_D = 0.44 above (Newton regime, as in Clift, Grace & Weber 1978). The two branches do not
@@ -53,7 +55,8 @@ inline double haider_levenspiel_drag_correction(double re_d) {
 // Ganser (1993) shape factors: Stokes K1 = [d_n/(3 d_v) + (2/3) ψ^(-1/2)]^(-1) (without the wall
 // term), Newton K2 = 10^(1.8148 (−log10 ψ)^0.5743). K1 = K2 = 1 for a sphere.
 inline double ganser_stokes_shape_factor(const ParticleShape& shape) {
-  return 1.0 / (shape.projected_to_volume_diameter / 3.0 + 2.0 / (3.0 * std::sqrt(shape.sphericity)));
+  return 1.0 /
+         (shape.projected_to_volume_diameter / 3.0 + 2.0 / (3.0 * std::sqrt(shape.sphericity)));
 }
 inline double ganser_newton_shape_factor(const ParticleShape& shape) {
   return std::pow(10.0, 1.8148 * std::pow(-std::log10(shape.sphericity), 0.5743));
@@ -79,11 +82,16 @@ inline double chien_drag_correction(double re_d, const ParticleShape& shape) {
 // f(Re_d) of the chosen law.
 inline double drag_correction(const DragModel& model, double re_d) {
   switch (model.law) {
-    case DragLaw::stokes: return stokes_drag_correction(re_d);
-    case DragLaw::schiller_naumann: return schiller_naumann_drag_correction(re_d);
-    case DragLaw::haider_levenspiel: return haider_levenspiel_drag_correction(re_d);
-    case DragLaw::ganser: return ganser_drag_correction(re_d, model.shape);
-    case DragLaw::chien: return chien_drag_correction(re_d, model.shape);
+    case DragLaw::stokes:
+      return stokes_drag_correction(re_d);
+    case DragLaw::schiller_naumann:
+      return schiller_naumann_drag_correction(re_d);
+    case DragLaw::haider_levenspiel:
+      return haider_levenspiel_drag_correction(re_d);
+    case DragLaw::ganser:
+      return ganser_drag_correction(re_d, model.shape);
+    case DragLaw::chien:
+      return chien_drag_correction(re_d, model.shape);
   }
   return 1.0;
 }

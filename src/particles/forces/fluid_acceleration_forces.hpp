@@ -19,8 +19,8 @@
 
 namespace riley::particles {
 
-inline constexpr double added_mass_coefficient = 0.5;  // C_A of a sphere
-inline constexpr double faxen_drag_factor = 1.0 / 6.0;        // a²Δu/6 in drag and history
+inline constexpr double added_mass_coefficient = 0.5;          // C_A of a sphere
+inline constexpr double faxen_drag_factor = 1.0 / 6.0;         // a²Δu/6 in drag and history
 inline constexpr double faxen_added_mass_factor = 1.0 / 10.0;  // a²Δu/10 in the added mass
 
 // m = (4/3)π a³ ρ (kg): the particle's mass with its density, the displaced fluid's with ρ_f.

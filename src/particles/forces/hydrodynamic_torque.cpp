@@ -6,7 +6,9 @@
 
 namespace riley::particles {
 
-std::string_view torque_law_name(TorqueLaw law) { return flows::name_of(law, torque_law_names); }
+std::string_view torque_law_name(TorqueLaw law) {
+  return flows::name_of(law, torque_law_names);
+}
 TorqueLaw torque_law_from_name(std::string_view name) {
   return flows::enum_from_name<TorqueLaw>(name, torque_law_names, "torque law");
 }
@@ -19,8 +21,10 @@ LinearTorque rubinow_keller_torque(const Vec3& vorticity, double radius, double 
 LinearTorque hydrodynamic_torque(TorqueLaw law, const Vec3& vorticity, double radius,
                                  double dynamic_viscosity) {
   switch (law) {
-    case TorqueLaw::none: return {};
-    case TorqueLaw::rubinow_keller: return rubinow_keller_torque(vorticity, radius, dynamic_viscosity);
+    case TorqueLaw::none:
+      return {};
+    case TorqueLaw::rubinow_keller:
+      return rubinow_keller_torque(vorticity, radius, dynamic_viscosity);
   }
   return {};
 }

@@ -20,8 +20,8 @@ std::string_view torque_law_name(TorqueLaw law);
 TorqueLaw torque_law_from_name(std::string_view name);
 
 struct LinearTorque {
-  double coefficient = 0.0;              // c in T = explicit_part − c Ω_p (N m s)
-  Vec3 explicit_part = Vec3::Zero();     // (N m)
+  double coefficient = 0.0;           // c in T = explicit_part − c Ω_p (N m s)
+  Vec3 explicit_part = Vec3::Zero();  // (N m)
   Vec3 at(const Vec3& particle_angular_velocity) const {
     return explicit_part - coefficient * particle_angular_velocity;
   }

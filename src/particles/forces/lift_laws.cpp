@@ -54,7 +54,8 @@ Vec3 mei_lift(const Vec3& slip, const Vec3& vorticity, double radius, double flu
 Vec3 shear_lift_force(ShearLiftLaw law, const Vec3& slip, const Vec3& vorticity, double radius,
                       double fluid_density, double kinematic_viscosity) {
   switch (law) {
-    case ShearLiftLaw::none: return Vec3::Zero();
+    case ShearLiftLaw::none:
+      return Vec3::Zero();
     case ShearLiftLaw::saffman:
       return saffman_lift(slip, vorticity, radius, fluid_density, kinematic_viscosity);
     case ShearLiftLaw::mei:
@@ -66,13 +67,15 @@ Vec3 shear_lift_force(ShearLiftLaw law, const Vec3& slip, const Vec3& vorticity,
 Vec3 rubinow_keller_lift(const Vec3& slip, const Vec3& particle_angular_velocity,
                          const Vec3& vorticity, double radius, double fluid_density) {
   const Vec3 relative_rotation = particle_angular_velocity - 0.5 * vorticity;
-  return std::numbers::pi * radius * radius * radius * fluid_density * slip.cross(relative_rotation);
+  return std::numbers::pi * radius * radius * radius * fluid_density *
+         slip.cross(relative_rotation);
 }
 
 Vec3 spin_lift_force(SpinLiftLaw law, const Vec3& slip, const Vec3& particle_angular_velocity,
                      const Vec3& vorticity, double radius, double fluid_density, double) {
   switch (law) {
-    case SpinLiftLaw::none: return Vec3::Zero();
+    case SpinLiftLaw::none:
+      return Vec3::Zero();
     case SpinLiftLaw::rubinow_keller:
       return rubinow_keller_lift(slip, particle_angular_velocity, vorticity, radius, fluid_density);
   }

@@ -25,8 +25,12 @@ double brent_root(Function f, double a, double b, double fa, double fb, double r
       d = e = b - a;
     }
     if (std::abs(fc) < std::abs(fb)) {  // b is the best estimate
-      a = b; b = c; c = a;
-      fa = fb; fb = fc; fc = fa;
+      a = b;
+      b = c;
+      c = a;
+      fa = fb;
+      fb = fc;
+      fc = fa;
     }
     const double tolerance = 2.0 * 1e-16 * std::abs(b) + 0.5 * relative_tolerance * std::abs(b);
     const double half_interval = 0.5 * (c - b);
@@ -42,7 +46,10 @@ double brent_root(Function f, double a, double b, double fa, double fb, double r
         p = s * (2.0 * half_interval * qa * (qa - r) - (b - a) * (r - 1.0));
         q = (qa - 1.0) * (r - 1.0) * (s - 1.0);
       }
-      if (p > 0) q = -q; else p = -p;
+      if (p > 0)
+        q = -q;
+      else
+        p = -p;
       if (2.0 * p < std::min(3.0 * half_interval * q - std::abs(tolerance * q), std::abs(e * q))) {
         e = d;
         d = p / q;
@@ -74,7 +81,8 @@ double terminal_velocity(const SettlingProblem& p) {
   const double a = p.particle_radius;
   const double mu = p.fluid_density * p.kinematic_viscosity;
   // |m_p − m_f| g from the density difference (no cancellation between two masses).
-  const double net_weight = sphere_mass(a, std::abs(p.particle_density - p.fluid_density)) * p.gravity;
+  const double net_weight =
+      sphere_mass(a, std::abs(p.particle_density - p.fluid_density)) * p.gravity;
   if (net_weight == 0) return 0.0;
   // Drag minus net weight at speed v: negative at v = 0, increasing for every law here.
   auto imbalance = [&](double v) {
