@@ -10,8 +10,12 @@ namespace riley::history {
 namespace {
 
 TEST(KernelTable, NamesAndSizes) {
+  // The thesis' tables come first; the kernel-fit tables shipped with Riley follow them.
   const std::vector<std::string> names = kernel_table_names();
-  ASSERT_EQ(names.size(), 3u);
+  ASSERT_GE(names.size(), 3u);
+  EXPECT_EQ(names[0], "I1");
+  EXPECT_EQ(names[1], "I2t");
+  EXPECT_EQ(names[2], "van_hinsberg_2011");
   for (const char* name : {"I1", "I2t"}) {
     for (int m = 1; m <= 10; ++m) {
       const KernelTable table = kernel_table(name, m);
