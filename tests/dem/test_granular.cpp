@@ -17,60 +17,14 @@ namespace {
 
 using testing::add_box;
 using testing::lattice;
-
-struct GasResult {
-  double initial_energy = 0;
-  double worst_relative_error = 0;
-  long collisions_per_particle = 0;
-  double time_step = 0, contact_duration = 0;
-};
-
-// A dilute gas (solid fraction ≈ 0.05) of `count` spheres, e = 1, μ = 0, 30 steps per contact
-// at 3 × the largest initial speed component.
-GasResult run_gas(std::size_t count, long steps) {
-  const double a = 1e-3, rho = 2500;
-  MaterialTable materials;
-  materials.add(Material{"glass", 1e7, 0.3}, PairProperties{1.0, 0.0, 0.0});
-  ContactModel model(materials, {});
-  const int per_row = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(count))));
-  const double spacing = 2 * a * std::cbrt(4.0 / 3.0 * std::numbers::pi / 8 / 0.05);
-  const double side = spacing * per_row;
-  add_box(model, side, side);
-  const std::vector<Vec3> positions =
-      lattice(count, spacing, per_row, Vec3::Constant(0.5 * spacing));
-  const double speed = 1.0;
-  particles::ParticleStore probe;
-  probe.resize(1, true, true);
-  probe.radius[0] = a;
-  probe.density[0] = rho;
-  const double tc = model.shortest_contact_duration(probe, 1, 3 * speed * std::sqrt(3.0));
-  GasResult result;
-  result.contact_duration = tc;
-  result.time_step = dem_time_step(tc, {30, 1.0});
-  VelocityVerlet vv(model, result.time_step, Vec3::Zero());
-  vv.add_particles(positions, a, rho);
-  vv.set_velocities(testing::random_velocities(count, speed, 7));
-  vv.prepare();
-  result.initial_energy = vv.kinetic_energy() + model.elastic_energy();
-  long contacts_started = 0;
-  vv.run(steps, [&](const VelocityVerlet& v) {
-    const double energy = v.kinetic_energy() + model.elastic_energy();
-    result.worst_relative_error = std::max(result.worst_relative_error,
-                                           std::abs(energy / result.initial_energy - 1));
-    contacts_started += static_cast<long>(model.contact_count());
-    return true;
-  });
-  result.collisions_per_particle =
-      static_cast<long>(static_cast<double>(contacts_started) / 30.0 / static_cast<double>(count));
-  return result;
-}
+using testing::run_elastic_gas;
 
 TEST(ElasticGas, EnergyIsConserved) {
   // 1000 spheres, 5000 steps (≈ 10 collisions per particle), 30 steps per contact: the
   // requirement is 1e-4 over 10^5 steps for 10^4 spheres (bench/dem/energy_gas.sh runs that);
   // velocity Verlet's error does not accumulate, so the short run bounds it as well. Measured
   // worst relative error: see docs/verification/dem.md.
-  const GasResult r = run_gas(1000, 5000);
+  const testing::GasResult r = run_elastic_gas(1000, 5000);
   RecordProperty("worst_relative_energy_error", std::to_string(r.worst_relative_error));
   std::printf("gas: dt %.3g s (t_c %.3g s), ~%ld collisions/particle, worst |ΔE/E| %.2e\n",
               r.time_step, r.contact_duration, r.collisions_per_particle, r.worst_relative_error);

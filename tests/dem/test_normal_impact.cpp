@@ -99,7 +99,7 @@ INSTANTIATE_TEST_SUITE_P(
              (c.adams_bashforth ? "_ab2" : "_verlet");
     });
 
-TEST(NormalImpact, ErrorsPrinted) {
+TEST(NormalImpact, DISABLED_ErrorsPrinted) {
   // Not a check: the measured numbers for docs/verification/dem.md.
   for (ContactLaw law : {ContactLaw::hertz_mindlin, ContactLaw::linear}) {
     for (bool ab2 : {false, true}) {

@@ -127,7 +127,7 @@ TEST(ObliqueImpact, LinearSpringNoSlipIsTheClosedForm) {
   }
 }
 
-TEST(ObliqueImpact, RecoilCurvePrinted) {
+TEST(ObliqueImpact, DISABLED_RecoilCurvePrinted) {
   // Not a check: Ψ2(Ψ1) (Thornton et al. 2013, Fig. 9 form) for docs/verification/dem.md.
   const double mu = 0.092;
   for (double degrees = 2.5; degrees < 89; degrees += 7.5) {
