@@ -29,4 +29,10 @@ void FlowField::sample_block(std::size_t count, const double* x, const double* y
   }
 }
 
+void FlowField::sample_block_hosted(std::size_t count, const double* x, const double* y,
+                                    const double* z, double t, const FlowNeeds& needs,
+                                    FlowBlock& out, const PointHosts&) const {
+  sample_block(count, x, y, z, t, needs, out);
+}
+
 }  // namespace riley::flows

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -55,6 +56,20 @@ struct Periodicity {
   }
 };
 
+// Per-point bookkeeping of flows defined on a bounded domain (a mesh: coupling::MeshFlow), kept
+// by the caller between evaluations (particles::ParticleStore::host and ::status).
+//   host[i]    in: the element that contained point i before (-1: unknown), a hint for the
+//              search; out: the element that contains it (unchanged when it is outside).
+//   status[i]  in: point_tracked (evaluate), point_outside (left the domain: evaluated by
+//              extrapolation from its last host) or any other value (not tracked: zeros);
+//              out: point_outside when the point is not in the domain.
+inline constexpr std::uint8_t point_tracked = 0;
+inline constexpr std::uint8_t point_outside = 1;
+struct PointHosts {
+  std::int32_t* host = nullptr;
+  std::uint8_t* status = nullptr;
+};
+
 // Characteristic scales of the flow (thesis Eq. 2.3): U, L and T = L/U unless given.
 struct FlowScales {
   double velocity = 0;  // U (m/s)
@@ -71,6 +86,11 @@ class FlowField {
   // calls sample() per point; flows override it with a vectorizable loop.
   virtual void sample_block(std::size_t count, const double* x, const double* y, const double* z,
                             double t, const FlowNeeds& needs, FlowBlock& out) const;
+  // The same with the hosts of the points (see PointHosts). The default, for flows defined
+  // everywhere, ignores them and calls sample_block().
+  virtual void sample_block_hosted(std::size_t count, const double* x, const double* y,
+                                   const double* z, double t, const FlowNeeds& needs,
+                                   FlowBlock& out, const PointHosts& hosts) const;
   virtual Periodicity periodicity() const { return {}; }
   virtual FlowScales scales() const = 0;
 };

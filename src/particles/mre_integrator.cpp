@@ -7,7 +7,7 @@
 #include <exception>
 #include <numbers>
 #include <stdexcept>
-
+#include <string>
 
 namespace riley::particles {
 
@@ -72,6 +72,26 @@ MreIntegrator::MreIntegrator(const flows::FlowField& flow, const MreModel& model
 MreIntegrator::~MreIntegrator() = default;
 
 double MreIntegrator::time() const { return start_time_ + static_cast<double>(step_) * dt_; }
+
+void MreIntegrator::relocate(std::size_t particle, std::int32_t host) {
+  if (particle >= active_) throw std::out_of_range("MreIntegrator::relocate: not a released particle");
+  if (!store_.moving(particle)) throw std::logic_error("MreIntegrator::relocate: particle is retired");
+  store_.status[particle] = static_cast<std::uint8_t>(ParticleStatus::active);
+  store_.host[particle] = host;
+}
+
+void MreIntegrator::retire(std::size_t particle, ParticleStatus status, const Vec3& position) {
+  if (particle >= active_) throw std::out_of_range("MreIntegrator::retire: not a released particle");
+  if (status == ParticleStatus::active || status == ParticleStatus::outside) {
+    throw std::invalid_argument("MreIntegrator::retire: status must be exited, deposited or lost");
+  }
+  if (!store_.moving(particle)) throw std::logic_error("MreIntegrator::retire: particle is retired");
+  store_.status[particle] = static_cast<std::uint8_t>(status);
+  store_.x[particle] = position.x();
+  store_.y[particle] = position.y();
+  store_.z[particle] = position.z();
+  ++retired_;
+}
 
 void MreIntegrator::add_release(const Release& release) {
   if (!cohorts_.empty()) throw std::logic_error("MreIntegrator: add releases before run()");
@@ -152,9 +172,13 @@ void MreIntegrator::activate_due_cohorts() {
 }
 
 void MreIntegrator::sample_flow(std::size_t first_particle, std::size_t count, double t,
-                                Scratch& w) const {
-  flow_.sample_block(count, store_.x.data() + first_particle, store_.y.data() + first_particle,
-                     store_.z.data() + first_particle, t, needs_of(model_.forces), w.flow);
+                                Scratch& w) {
+  // The flow updates the hosts and may mark particles as outside its domain.
+  const flows::PointHosts hosts{store_.host.data() + first_particle,
+                                store_.status.data() + first_particle};
+  flow_.sample_block_hosted(count, store_.x.data() + first_particle,
+                            store_.y.data() + first_particle, store_.z.data() + first_particle, t,
+                            needs_of(model_.forces), w.flow, hosts);
 }
 
 // Steps 1–4 of a time step for one block: position, flow, history and velocity at t_{k+1}.
@@ -179,11 +203,14 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
   double* vxo = s.vx_old.data() + g;
   double* vyo = s.vy_old.data() + g;
   double* vzo = s.vz_old.data() + g;
+  const std::uint8_t* status = s.status.data() + g;
+  constexpr std::uint8_t kLastMoving = static_cast<std::uint8_t>(ParticleStatus::outside);
 #pragma omp simd
   for (std::size_t i = 0; i < count; ++i) {
-    x[i] += dt * (now * vx[i] - before * vxo[i]);
-    y[i] += dt * (now * vy[i] - before * vyo[i]);
-    z[i] += dt * (now * vz[i] - before * vzo[i]);
+    const bool moves = status[i] <= kLastMoving;  // retired particles keep their state
+    x[i] = moves ? x[i] + dt * (now * vx[i] - before * vxo[i]) : x[i];
+    y[i] = moves ? y[i] + dt * (now * vy[i] - before * vyo[i]) : y[i];
+    z[i] = moves ? z[i] + dt * (now * vz[i] - before * vzo[i]) : z[i];
   }
   const flows::Periodicity periodic = flow_.periodicity();
   if (periodic.period.x() > 0) wrap_periodic(x, count, periodic.origin.x(), periodic.period.x());
@@ -238,18 +265,19 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
                         dt * (now * fy[i] - before * fyo[i])) * inv;
     const double nvz = (mass * vz[i] + cb * (w0 * utz + w.known[2][i] - iz[i]) +
                         dt * (now * fz[i] - before * fzo[i])) * inv;
-    w.slip[0][i] = utx - nvx;
-    w.slip[1][i] = uty - nvy;
-    w.slip[2][i] = utz - nvz;
-    ix[i] = w0 * w.slip[0][i] + w.known[0][i];
-    iy[i] = w0 * w.slip[1][i] + w.known[1][i];
-    iz[i] = w0 * w.slip[2][i] + w.known[2][i];
-    vxo[i] = vx[i];
-    vyo[i] = vy[i];
-    vzo[i] = vz[i];
-    vx[i] = nvx;
-    vy[i] = nvy;
-    vz[i] = nvz;
+    const bool moves = status[i] <= kLastMoving;
+    w.slip[0][i] = moves ? utx - nvx : 0.0;
+    w.slip[1][i] = moves ? uty - nvy : 0.0;
+    w.slip[2][i] = moves ? utz - nvz : 0.0;
+    ix[i] = moves ? w0 * w.slip[0][i] + w.known[0][i] : ix[i];
+    iy[i] = moves ? w0 * w.slip[1][i] + w.known[1][i] : iy[i];
+    iz[i] = moves ? w0 * w.slip[2][i] + w.known[2][i] : iz[i];
+    vxo[i] = moves ? vx[i] : vxo[i];
+    vyo[i] = moves ? vy[i] : vyo[i];
+    vzo[i] = moves ? vz[i] : vzo[i];
+    vx[i] = moves ? nvx : vx[i];
+    vy[i] = moves ? nvy : vy[i];
+    vz[i] = moves ? nvz : vz[i];
   }
   if (c.history) c.history->store(first, count, w.slip[0], w.slip[1], w.slip[2]);
 }
@@ -278,6 +306,7 @@ void MreIntegrator::rotate(std::size_t g, std::size_t count, const Scratch& w) {
     const double mu = fluid.dynamic_viscosity();
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t p = g + i;
+      if (!s.moving(p)) continue;
       const Vec3 vorticity = block_vorticity(b, i);
       const Vec3 old_vorticity(s.ox_old[p], s.oy_old[p], s.oz_old[p]);
       const LinearTorque now_torque = hydrodynamic_torque(forces.torque, vorticity, radius[i], mu);
@@ -401,8 +430,13 @@ void MreIntegrator::prepare() {
     c->first = next;
     c->count = r.positions.size();
     c->release = r;
+    if (!r.radii.empty() && r.radii.size() != r.positions.size()) {
+      throw std::invalid_argument("MreIntegrator: a release has radii for " +
+                                  std::to_string(r.radii.size()) + " particles and " +
+                                  std::to_string(r.positions.size()) + " positions");
+    }
     for (std::size_t i = 0; i < c->count; ++i) {
-      store_.radius[next + i] = r.radius;
+      store_.radius[next + i] = r.radii.empty() ? r.radius : r.radii[i];
       store_.density[next + i] = r.density;
       store_.id[next + i] = static_cast<std::int64_t>(next + i);
     }
@@ -449,6 +483,7 @@ void MreIntegrator::run(double end_time, const StepObserver& after_step) {
   };
   std::vector<BlockRef> blocks;
   std::size_t blocks_for_active = static_cast<std::size_t>(-1);
+  std::size_t blocks_for_retired = static_cast<std::size_t>(-1);
   bool stop = false;
   std::exception_ptr failure;
   double t_new = 0;
@@ -470,15 +505,23 @@ void MreIntegrator::run(double end_time, const StepObserver& after_step) {
             const std::size_t before = active_;
             activate_due_cohorts();
             if (external && active_ != before) add_external_to_new_cohorts();
-            if (blocks_for_active != active_) {
+            if (blocks_for_active != active_ || blocks_for_retired != retired_) {
+              // Blocks with a moving particle (retired particles take no time once their
+              // whole block is retired).
               blocks.clear();
               for (auto& c : cohorts_) {
                 if (!c->active) continue;
                 for (std::size_t f = 0; f < c->count; f += kBlock) {
-                  blocks.push_back({c.get(), f, std::min(kBlock, c->count - f)});
+                  const std::size_t n = std::min(kBlock, c->count - f);
+                  bool any_moving = false;
+                  for (std::size_t p = c->first + f; p < c->first + f + n && !any_moving; ++p) {
+                    any_moving = store_.moving(p);
+                  }
+                  if (any_moving) blocks.push_back({c.get(), f, n});
                 }
               }
               blocks_for_active = active_;
+              blocks_for_retired = retired_;
             }
             for (auto& c : cohorts_) {
               if (c->active && c->history) c->history->advance();

@@ -38,6 +38,7 @@ struct Release {
   bool spin_of_fluid = true;         // Ω_p = ½ ∇×u at release (rotation only)
   Vec3 angular_velocity = Vec3::Zero();
   double radius = 1e-3;              // a (m)
+  std::vector<double> radii;         // per particle (a size distribution); empty: all `radius`
   double density = 2500;             // ρ_p (kg/m³)
   double time = 0;                   // release time (s), rounded to the time step
 };
@@ -83,6 +84,16 @@ class MreIntegrator {
   const ParticleStore& particles() const { return store_; }
   // Particles [0, active_count()) have been released (releases are sorted by time).
   std::size_t active_count() const { return active_; }
+
+  // Particle status (ParticleStore::status). Particles with status active or outside are
+  // integrated; a flow on a bounded domain marks those it cannot find as outside, and the caller
+  // resolves each of them between steps (from the step observer, or between run() calls):
+  // relocate() puts a particle back in the domain with its host element, retire() stops
+  // integrating it for good (exited, deposited or lost) and sets its position (e.g. where it
+  // crossed the boundary). A retired particle keeps its velocity and takes no more time.
+  void relocate(std::size_t particle, std::int32_t host);
+  void retire(std::size_t particle, ParticleStatus status, const Vec3& position);
+  std::size_t retired_count() const { return retired_; }
   const MreModel& model() const { return model_; }
   const flows::FlowField& flow() const { return flow_; }
   // History state per particle now (bytes); 0 without history.
@@ -100,7 +111,7 @@ class MreIntegrator {
   void compute_forces(std::size_t first_particle, std::size_t count, const Scratch& scratch);
   void start_external_forces_serially();
   void add_external_to_new_cohorts();
-  void sample_flow(std::size_t first_particle, std::size_t count, double t, Scratch& scratch) const;
+  void sample_flow(std::size_t first_particle, std::size_t count, double t, Scratch& scratch);
 
   const flows::FlowField& flow_;
   MreModel model_;
@@ -111,6 +122,7 @@ class MreIntegrator {
   std::vector<Release> pending_;
   std::vector<std::unique_ptr<Cohort>> cohorts_;
   std::size_t active_ = 0;
+  std::size_t retired_ = 0;
   ExternalForces* external_ = nullptr;
 };
 

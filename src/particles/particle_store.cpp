@@ -15,6 +15,8 @@ void ParticleStore::resize(std::size_t n, bool rotation, bool external_forces) {
     v->assign(external_forces ? n : 0, 0.0);
   }
   id.assign(n, 0);
+  status.assign(n, static_cast<std::uint8_t>(ParticleStatus::active));
+  host.assign(n, -1);
 }
 
 }  // namespace riley::particles

@@ -7,6 +7,18 @@
 
 namespace riley::particles {
 
+// What happens to a particle (ParticleStore::status). Values 0 and 1 are those of
+// flows::point_tracked and flows::point_outside; the integrator moves particles with status
+// active or outside and leaves the others as they are.
+enum class ParticleStatus : std::uint8_t {
+  active = 0,     // integrated
+  outside = 1,    // found outside the flow's domain in this step; the caller decides (retire or
+                  // relocate) before the next step
+  exited = 2,     // left through an outlet (or inlet) boundary
+  deposited = 3,  // stuck on a wall
+  lost = 4,       // outside the domain without a boundary crossing that explains it
+};
+
 struct ParticleStore {
   // State (SI units).
   std::vector<double> x, y, z;     // position r (m)
@@ -15,6 +27,8 @@ struct ParticleStore {
   std::vector<double> radius;      // a (m)
   std::vector<double> density;     // ρ_p (kg/m³)
   std::vector<std::int64_t> id;    // unique id, stable for the whole run
+  std::vector<std::uint8_t> status;  // ParticleStatus
+  std::vector<std::int32_t> host;    // host element in a mesh flow (-1: unknown)
 
   // Integrator state of the semi-implicit Adams–Bashforth scheme (thesis Eq. 3.55–3.56).
   std::vector<double> vx_old, vy_old, vz_old;  // v_{k−1}
@@ -32,6 +46,9 @@ struct ParticleStore {
   std::size_t size() const { return x.size(); }
   bool tracks_rotation() const { return !wx.empty(); }
   bool has_external_forces() const { return !ext_fx.empty(); }
+  ParticleStatus status_of(std::size_t p) const { return static_cast<ParticleStatus>(status[p]); }
+  // Integrated by the time loop (active, or outside until the caller resolves it).
+  bool moving(std::size_t p) const { return status[p] <= static_cast<std::uint8_t>(ParticleStatus::outside); }
   void resize(std::size_t n, bool rotation, bool external_forces = false);
 };
 

@@ -1,0 +1,9 @@
+if(NOT TARGET riley_coupling)
+  return()
+endif()
+riley_add_test(test_coupling_units SOURCES test_mesh_flow.cpp
+  DEPENDS riley_coupling LABELS unit)
+riley_add_test(test_coupling_verification SOURCES test_tracking_convergence.cpp
+  DEPENDS riley_coupling LABELS verification)
+riley_add_test(test_coupling_fates SOURCES test_fates_injection.cpp
+  DEPENDS riley_coupling LABELS unit verification)
