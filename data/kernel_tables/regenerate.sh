@@ -5,8 +5,8 @@
 #   data/kernel_tables/regenerate.sh [path/to/riley]
 # Then rebuild (the tables are compiled into riley_history) and run the tests
 #   ctest -R 'KernelFit|CandelierKernelTables'.
-# Run time on the 2-core AMD EPYC (docs/benchmarks/kernel-fit.md): about 0.5 min (i2t) plus
-# 2-4 min (i1), one core.
+# Run time on the 2-core AMD EPYC (docs/benchmarks/kernel-fit.md): about 12 s (i2t) plus
+# 1.7 min (i1) of CPU on one core (wall time longer on a loaded machine).
 set -eu
 riley=${1:-build/bin/riley}
 directory=$(dirname "$0")

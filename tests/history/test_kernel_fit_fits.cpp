@@ -42,7 +42,7 @@ double golden_minimum(const std::function<double(double)>& f, double low, double
 
 // I_2t, m = 1 … 3: the fits reproduce Table F.2 (all a_i inside the box there) to its printed
 // 10 digits: measured ≤ 8.4e-11 relative in every a_i, t̃_i (≤ 1.6e-7 up to m = 9, except m = 7
-// and 10, where the fit is 2.6 % and 3.0 % lower in I_2t than F.2), asserted 1e-9; the cost to
+// and 10, where the fit is 0.26 % and 3.0 % lower in I_2t than F.2), asserted 1e-9; the cost to
 // 4e-14 relative, asserted 1e-12.
 TEST(KernelFitFits, I2tReproducesTableF2) {
   const std::vector<KernelFit> fits = fit_kernel_sequence(settings_for(KernelFitCost::i2t, 3));

@@ -77,6 +77,12 @@ TEST(CandelierKernelTables, FifteenExponentialsNoWorseThanTen) {
   const double e15 = closed_form_error(with_fifteen);
   const double d10 = (with_ten.position - full.position).norm() / full.exact_radius;
   const double d15 = (with_fifteen.position - full.position).norm() / full.exact_radius;
+  // For the record (docs/verification/kernel-fit.md): the full-history run against the closed
+  // form, and the thesis's Table F.1 with m = 10 in the same run.
+  const SpiralEnd with_f1 = run_spiral(history::Method::window_tail, history::kernel_table("I1", 10));
+  RecordProperty("E_full", scientific(closed_form_error(full)));
+  RecordProperty("E_F1_m10", scientific(closed_form_error(with_f1)));
+  RecordProperty("D_F1_m10", scientific((with_f1.position - full.position).norm() / full.exact_radius));
   RecordProperty("E_m10", scientific(e10));
   RecordProperty("E_m15", scientific(e15));
   RecordProperty("D_m10", scientific(d10));

@@ -1,7 +1,9 @@
-// GCC 12 with -march=native (AVX-512) reports -Wmaybe-uninitialized inside its own intrinsics
-// headers when it inlines Eigen's vectorized min/max and reductions (a known false positive of the
-// _mm512_undefined_pd pattern); it is silenced for this file only, as in src/recovery.
+// GCC 12 with -march=native (AVX-512) reports -Wmaybe-uninitialized (at -O3) and -Wuninitialized
+// (at -O1, the sanitizer build) inside its own intrinsics headers when it inlines Eigen's
+// vectorized min/max and reductions (a known false positive of the _mm512_undefined_pd pattern);
+// both are silenced for this file only, as in src/recovery.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 
 #include "history/kernel_fit/kernel_fit.hpp"
 
