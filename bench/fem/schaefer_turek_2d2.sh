@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Schäfer & Turek (1996) benchmark 2D-2 (Re = 100, periodic vortex shedding): meshes
+# examples/schaefer_turek/channel_2d.geo with gmsh, runs examples/schaefer_turek/2d2.toml with
+# `riley run`, and evaluates max C_D, max C_L and the Strouhal number over the last periods
+# (schaefer_turek_2d2.py), against the reference intervals (3.22–3.24, 0.99–1.01, 0.295–0.305).
+#
+# Usage: bench/fem/schaefer_turek_2d2.sh RILEY OUT_DIR [h_cylinder h_wake h_far [dt [end]]]
+#   RILEY      the riley executable (e.g. build-fluid/bin/riley)
+#   OUT_DIR    mesh, riley outputs, summary.csv and cd_cl.png go here
+#   h_*        mesh sizes of channel_2d.geo (m; defaults 0.001 0.008 0.02: the shipped mesh)
+#   dt, end    time step and end time (s; defaults 0.005 and 10)
+#   PICARD_TOLERANCE (environment) overrides the case's fluid.solver.picard_tolerance (1e-6)
+# The linear solver is MUMPS LU (2D, ~10^4 nodes: much faster than the iterative default).
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+example="$here/../../examples/schaefer_turek"
+riley="$(realpath "$1")"; out="$2"
+hc="${3:-0.001}"; hw="${4:-0.008}"; hf="${5:-0.02}"; dt="${6:-0.005}"; end="${7:-10}"
+mkdir -p "$out"
+gmsh -2 -format msh41 -setnumber h_cylinder "$hc" -setnumber h_wake "$hw" -setnumber h_far "$hf" \
+  "$example/channel_2d.geo" -o "$out/channel_2d.msh" > "$out/gmsh.log"
+start=$(date +%s)
+"$riley" run "$example/2d2.toml" --quiet -o "$out/run" \
+  --set mesh.file="\"$(realpath "$out/channel_2d.msh")\"" \
+  --set time.step="$dt" --set time.end="$end" --set output.every=0 \
+  --set fluid.solver.picard_tolerance="${PICARD_TOLERANCE:-1e-6}" \
+  --set fluid.solver.petsc_options='"-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps"' \
+  > "$out/riley.log" 2>&1
+echo "wall_seconds=$(( $(date +%s) - start ))" > "$out/wall.txt"
+/usr/bin/python3 "$here/schaefer_turek_2d2.py" "$out/run/forces.csv" "$out" \
+  --nodes "$(awk '/^\$Nodes/{getline; print $2; exit}' "$out/channel_2d.msh")" --dt "$dt"
