@@ -1,3 +1,8 @@
+// GCC 12 with -march=native (AVX-512) at -O1 (the sanitizer build) reports -Wuninitialized for
+// the deliberately undefined pass-through operand of _mm512_unpack{lo,hi}_pd when it inlines
+// Eigen's packet transpose (a known false positive); it is silenced for this file only.
+#pragma GCC diagnostic ignored "-Wuninitialized"
+
 #include "recovery/ffc_recovery.hpp"
 
 #include <vector>

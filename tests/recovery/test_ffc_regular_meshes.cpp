@@ -6,6 +6,7 @@
 // GCC 12 with -march=native (AVX-512) reports -Wmaybe-uninitialized inside its own intrinsics
 // headers when it inlines Eigen's dense eigensolver (a known false positive); silenced here.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"  // the same at -O1 (sanitizer build)
 
 #include <gtest/gtest.h>
 
