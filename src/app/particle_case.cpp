@@ -18,8 +18,6 @@ namespace riley::app {
 
 using io::NumberRule;
 
-namespace {
-
 particles::ForceModel read_forces(io::CaseFile& c) {
   particles::ForceModel f;
   f.gravity = c.vector3("forces.gravity", Vec3(0, 0, -9.81), NumberRule::any(), "m/s^2");
@@ -82,6 +80,8 @@ history::Settings read_history(io::CaseFile& c, double time_step) {
   }
   return h;
 }
+
+namespace {
 
 std::vector<Vec3> lattice_points(io::CaseFile& c, const std::string& key) {
   const Vec3 lo = c.vector3(key + ".min", NumberRule::any(), "m");

@@ -32,6 +32,10 @@ struct ParticleCase {
 // Does not reject unknown keys (the caller does, once everything is read).
 ParticleCase read_particle_case(io::CaseFile& c);
 
+// [forces] and [forces.history] (also read by the coupled and frozen-flow cases).
+particles::ForceModel read_forces(io::CaseFile& c);
+history::Settings read_history(io::CaseFile& c, double time_step);
+
 // The analytic flow of [fluid.flow].
 std::unique_ptr<flows::FlowField> read_flow(io::CaseFile& c,
                                             const particles::FluidProperties& fluid);
