@@ -1,7 +1,9 @@
 // Where the recovery error sits: E₂ (thesis Eq. 4.92) of the Laplacian and the convective term
 // split into the nodes within 1.5 cells of the boundary of [0, 4]³ and the interior nodes, each
 // relative to the norm of the exact field over all nodes (so the two parts add in quadrature).
-//   boundary_layer_errors FAMILY FIELD METHOD n1 n2 ...
+// With --jitter F the interior nodes of the regular families are displaced at random by up to
+// F cells (mesh::BoxSpec::jitter), to test whether an effect survives small perturbations.
+//   boundary_layer_errors FAMILY FIELD METHOD [--jitter F] n1 n2 ...
 //   e.g. boundary_layer_errors regular_nonconformal ethier ffc 8 16 32
 #include <fmt/format.h>
 
@@ -12,6 +14,7 @@
 #include <filesystem>
 #include <string>
 
+#include "mesh/box_mesh.hpp"
 #include "mesh/mesh.hpp"
 #include "recovery/convergence_study.hpp"
 #include "recovery/velocity_derivatives.hpp"
@@ -43,7 +46,7 @@ SplitError split_error(std::span<const double> approximate, std::span<const doub
 
 int main(int argc, char** argv) {
   if (argc < 5) {
-    fmt::print(stderr, "usage: boundary_layer_errors FAMILY FIELD METHOD n1 [n2 ...]\n");
+    fmt::print(stderr, "usage: boundary_layer_errors FAMILY FIELD METHOD [--jitter F] n1 [n2 ...]\n");
     return 2;
   }
   try {
@@ -54,10 +57,22 @@ int main(int argc, char** argv) {
     const std::filesystem::path geo =
         std::filesystem::path(source != nullptr ? source : RILEY_SOURCE_DIR_DEFAULT) / "examples/recovery/cube.geo";
     const auto work = std::filesystem::temp_directory_path() / "riley_boundary_layer_errors";
+    int first_level = 4;
+    double jitter = 0.0;
+    if (std::string(argv[4]) == "--jitter" && argc > 6) {
+      jitter = std::stod(argv[5]);
+      first_level = 6;
+    }
     fmt::print("n,quantity,e2_all,e2_boundary_layer,e2_interior\n");
-    for (int k = 4; k < argc; ++k) {
+    for (int k = first_level; k < argc; ++k) {
       const int n = std::stoi(argv[k]);
-      const mesh::Mesh m = make_study_mesh(family, n, geo, work);
+      mesh::BoxSpec spec;
+      spec.cells = {n, n, n};
+      spec.upper = Vec3(4.0, 4.0, 4.0);
+      spec.split = family == MeshFamily::regular_conformal ? mesh::BoxSplit::kuhn_six : mesh::BoxSplit::five_uniform;
+      spec.jitter = jitter;
+      const mesh::Mesh m = jitter > 0.0 && family != MeshFamily::irregular ? mesh::make_box_mesh(spec)
+                                                                           : make_study_mesh(family, n, geo, work);
       const NodalTestField exact = evaluate_at_nodes(field, m.coordinates);
       const auto recovery = make_recovery(method, m);
       const VelocityDerivatives d = recover_velocity_derivatives(*recovery, exact.velocity, true);
