@@ -160,11 +160,12 @@ int run_fluid_case(io::CaseFile& c, const RunContext& context) {
   core::WallTimer timer;
   long picard_total = 0, linear_total = 0;
 
-  auto fail = [&](const core::SolverError& e, long step) {
+  // The solver keeps its last converged state when a step fails: that state is written out.
+  auto fail = [&](const core::SolverError& e, long step, double failed_time) {
     outputs.write_last_good(solver);
     throw core::SolverError(fmt::format("step {} (t = {} s): {}; the last converged state (t = {} s) "
                                         "is in {}/last_good.vtu",
-                                        step, solver.time(), e.what(), solver.time(),
+                                        step, failed_time, e.what(), solver.time(),
                                         context.output_directory.string()));
   };
 
@@ -173,7 +174,7 @@ int run_fluid_case(io::CaseFile& c, const RunContext& context) {
     try {
       report = solver.solve_steady();
     } catch (const core::SolverError& e) {
-      fail(e, 0);
+      fail(e, 0, solver.time());
     }
     picard_total += report.iterations;
     linear_total += report.linear_iterations;
@@ -190,7 +191,7 @@ int run_fluid_case(io::CaseFile& c, const RunContext& context) {
         report = solver.advance(dt);
       } catch (const core::SolverError& e) {
         progress.finish();
-        fail(e, step);
+        fail(e, step, solver.time() + dt);
       }
       picard_total += report.iterations;
       linear_total += report.linear_iterations;

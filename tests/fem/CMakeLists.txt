@@ -18,3 +18,11 @@ riley_add_test(test_ethier_steinman SOURCES test_ethier_steinman.cpp DEPENDS ril
 riley_add_test(test_power_law_poiseuille SOURCES test_power_law_poiseuille.cpp DEPENDS riley_fem
   LABELS verification)
 riley_add_test(test_cavity SOURCES test_cavity.cpp DEPENDS riley_fem LABELS verification)
+# Bad input and failing solves through the riley program.
+if(TARGET riley)
+  riley_add_test(test_fluid_bad_input SOURCES test_fluid_bad_input.cpp DEPENDS fmt::fmt
+    LABELS unit)
+  target_compile_definitions(test_fluid_bad_input PRIVATE RILEY_EXECUTABLE="$<TARGET_FILE:riley>"
+    RILEY_SOURCE_DIR_FALLBACK="${CMAKE_SOURCE_DIR}")
+  add_dependencies(test_fluid_bad_input riley)
+endif()

@@ -1,0 +1,196 @@
+// Bad input to `riley run` of a fluid case: each is a clear error before solving, with no output
+// written (exit status 1, the output directory is not created), and a failing solve stops with
+// the step and the residual history and keeps the outputs written so far plus last_good.vtu
+// (exit status 2). The meshes are small MSH 4.1 files written by the test: the unit square in
+// N × N squares split in two, boundaries "walls" (bottom, left, right) and "lid" (top).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <string>
+
+#include "run_case.hpp"
+
+namespace fem = riley::fem;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kCells = 4;
+
+// MSH 4.1 (ASCII) of the unit square; with `invert_one`, the first triangle is listed clockwise.
+std::string square_msh(bool invert_one) {
+  const int n = kCells + 1;
+  auto node = [&](int i, int j) { return 1 + i + n * j; };
+  std::string nodes, coordinates;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      nodes += fmt::format("{}\n", node(i, j));
+      coordinates += fmt::format("{} {} 0\n", double(i) / kCells, double(j) / kCells);
+    }
+  }
+  std::string walls, lid, triangles;
+  int tag = 1, wall_count = 0, lid_count = 0, triangle_count = 0;
+  for (int k = 0; k < kCells; ++k) {
+    walls += fmt::format("{} {} {}\n", tag++, node(k, 0), node(k + 1, 0));           // bottom
+    walls += fmt::format("{} {} {}\n", tag++, node(kCells, k), node(kCells, k + 1));  // right
+    walls += fmt::format("{} {} {}\n", tag++, node(0, k + 1), node(0, k));            // left
+    wall_count += 3;
+  }
+  for (int k = 0; k < kCells; ++k) {
+    lid += fmt::format("{} {} {}\n", tag++, node(k + 1, kCells), node(k, kCells));
+    ++lid_count;
+  }
+  for (int j = 0; j < kCells; ++j) {
+    for (int i = 0; i < kCells; ++i) {
+      const bool flip = invert_one && triangle_count == 0;
+      triangles += flip ? fmt::format("{} {} {} {}\n", tag++, node(i, j), node(i + 1, j + 1), node(i + 1, j))
+                        : fmt::format("{} {} {} {}\n", tag++, node(i, j), node(i + 1, j), node(i + 1, j + 1));
+      triangles += fmt::format("{} {} {} {}\n", tag++, node(i, j), node(i + 1, j + 1), node(i, j + 1));
+      triangle_count += 2;
+    }
+  }
+  const int total = wall_count + lid_count + triangle_count;
+  return fmt::format(
+      "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+      "$PhysicalNames\n3\n1 1 \"walls\"\n1 2 \"lid\"\n2 3 \"fluid\"\n$EndPhysicalNames\n"
+      "$Entities\n0 2 1 0\n1 0 0 0 1 1 0 1 1 0\n2 0 1 0 1 1 0 1 2 0\n1 0 0 0 1 1 0 1 3 2 1 2\n"
+      "$EndEntities\n"
+      "$Nodes\n1 {0} 1 {0}\n2 1 0 {0}\n{1}{2}$EndNodes\n"
+      "$Elements\n3 {3} 1 {3}\n1 1 1 {4}\n{5}1 2 1 {6}\n{7}2 1 2 {8}\n{9}$EndElements\n",
+      n * n, nodes, coordinates, total, wall_count, walls, lid_count, lid, triangle_count,
+      triangles);
+}
+
+// A transient lid-driven cavity on `mesh`, Re = 10, three steps of 0.1 s; `extra` is appended.
+std::string cavity_case(const fs::path& mesh, const std::string& extra = "") {
+  return fmt::format(R"([simulation]
+type = "fluid"
+
+[mesh]
+file = "{}"
+
+[fluid]
+density = 1.0
+viscosity = 0.1
+
+[time]
+end = 0.3
+step = 0.1
+
+[fluid.boundaries.walls]
+type = "no_slip"
+
+[fluid.boundaries.lid]
+type = "velocity"
+value = [1.0, 0.0, 0.0]
+
+[[output.forces]]
+boundary = "lid"
+{}
+)",
+                     mesh.string(), extra);
+}
+
+struct RunResult {
+  int status = -1;
+  std::string log;
+  fs::path out;
+};
+
+RunResult run_case(const fs::path& dir, const std::string& name, const std::string& text) {
+  const fs::path case_file = dir / (name + ".toml");
+  std::ofstream(case_file) << text;
+  RunResult r;
+  r.out = dir / ("out_" + name);
+  r.status = fem::testing::run_riley("run " + case_file.string() + " --quiet -o " + r.out.string(),
+                                     dir / (name + ".log"));
+  r.log = fem::testing::read_text(dir / (name + ".log"));
+  return r;
+}
+
+class FluidBadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fem::testing::scratch_dir(
+        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    good_mesh_ = dir_ / "square.msh";
+    std::ofstream(good_mesh_) << square_msh(false);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  fs::path dir_, good_mesh_;
+};
+
+}  // namespace
+
+TEST_F(FluidBadInput, TheValidCaseRuns) {
+  // The reference for the cases below: the same files without the defect run to the end.
+  const RunResult r = run_case(dir_, "valid", cavity_case(good_mesh_));
+  ASSERT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(fem::testing::read_csv(r.out / "solver.csv").size(), 3u);
+}
+
+TEST_F(FluidBadInput, ABoundaryTheMeshDoesNotHaveIsNamedBeforeSolving) {
+  std::string text = cavity_case(good_mesh_, "[fluid.boundaries.inlet]\ntype = \"no_slip\"\n");
+  const RunResult r = run_case(dir_, "unknown_boundary", text);
+  EXPECT_EQ(r.status, 1) << r.log;
+  EXPECT_NE(r.log.find("has no boundary named 'inlet'"), std::string::npos) << r.log;
+  const std::size_t listed = r.log.find("its boundaries: ");
+  ASSERT_NE(listed, std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("walls", listed), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("lid", listed), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("fluid.boundaries.inlet"), std::string::npos) << r.log;
+  EXPECT_FALSE(fs::exists(r.out)) << "no output before the input is checked";
+}
+
+TEST_F(FluidBadInput, AMeshBoundaryWithoutConditionIsNamed) {
+  std::string text = cavity_case(good_mesh_);
+  text.replace(text.find("[fluid.boundaries.walls]"), std::string("[fluid.boundaries.walls]\ntype = \"no_slip\"\n").size(), "");
+  const RunResult r = run_case(dir_, "missing_condition", text);
+  EXPECT_EQ(r.status, 1) << r.log;
+  EXPECT_NE(r.log.find("the mesh boundary 'walls' has no condition"), std::string::npos) << r.log;
+  EXPECT_FALSE(fs::exists(r.out));
+}
+
+TEST_F(FluidBadInput, Msh22IsRejectedWithHowToConvert) {
+  const fs::path old = dir_ / "old.msh";
+  std::ofstream(old) << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n";
+  const RunResult r = run_case(dir_, "msh22", cavity_case(old));
+  EXPECT_EQ(r.status, 1) << r.log;
+  EXPECT_NE(r.log.find("2.2 is not supported"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("old.msh"), std::string::npos) << r.log;
+  EXPECT_FALSE(fs::exists(r.out));
+}
+
+TEST_F(FluidBadInput, AnInvertedTriangleIsRejected) {
+  const fs::path inverted = dir_ / "inverted.msh";
+  std::ofstream(inverted) << square_msh(true);
+  const RunResult r = run_case(dir_, "inverted", cavity_case(inverted));
+  EXPECT_EQ(r.status, 1) << r.log;
+  EXPECT_NE(r.log.find("is inverted"), std::string::npos) << r.log;
+  EXPECT_FALSE(fs::exists(r.out));
+}
+
+TEST_F(FluidBadInput, AFailingStepStopsAndKeepsTheLastGoodOutput) {
+  // The body force sqrt(0.25 − t) is finite up to t = 0.25 and NaN after: steps 1 and 2
+  // (t = 0.1, 0.2) converge, step 3 (t = 0.3) has a non-finite residual.
+  const std::string text = cavity_case(good_mesh_, "") +
+                           "\n[fluid.body_force]\nx = \"sqrt(0.25 - t)\"\n";
+  const RunResult r = run_case(dir_, "diverging", text);
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("step 3 (t = 0.3"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("not finite"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("residuals"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("last converged state (t = 0.2"), std::string::npos) << r.log;
+  EXPECT_TRUE(fs::exists(r.out / "last_good.vtu"));
+  EXPECT_TRUE(fs::exists(r.out / "fluid.pvd"));
+  EXPECT_EQ(fem::testing::read_csv(r.out / "solver.csv").size(), 2u);
+  const auto forces = fem::testing::read_csv(r.out / "forces.csv");
+  ASSERT_EQ(forces.size(), 2u);
+  EXPECT_NEAR(std::stod(forces.back().at("t")), 0.2, 1e-12);
+}
