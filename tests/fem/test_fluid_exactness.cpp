@@ -7,6 +7,8 @@
 // mis-assembled entry) shows up as an O(1) error.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "fem/error_norms.hpp"
 #include "fem/fluid_solver.hpp"
 #include "fluid_test_support.hpp"
@@ -81,12 +83,58 @@ void check_linear_solution(const LinearCase& c) {
   }
   EXPECT_TRUE(report.converged);
   const auto e = fem::solution_errors(solver, u, p, solver.time(), true);
+  std::printf("linear solution %dD: relative L2 errors u %.2e, p %.2e, Picard %d\n", c.dimension,
+              e.velocity / e.velocity_norm, e.pressure / e.pressure_norm, report.iterations);
   // Solver tolerances 1e-11 (Picard) and 1e-13 (LU): relative errors well below 1e-8.
   EXPECT_LT(e.velocity / e.velocity_norm, 1e-8) << "dimension " << c.dimension;
   EXPECT_LT(e.pressure / e.pressure_norm, 1e-8) << "dimension " << c.dimension;
 }
 
+// Uniform flow u = (1, 0, 0), p = p₀ = 3 Pa (ρ = 2) in a box: velocity inlet at x_min, slip on
+// the side walls (u·n = 0, no tangential traction), traction outlet at x_max with
+// t = σ·n = −p₀ n = (−3, 0, 0) Pa. The walls carry the normal reaction p₀ n: were they
+// do-nothing boundaries (σ·n = 0), no uniform flow with p₀ ≠ 0 would satisfy them, and were
+// they no-slip, u = (1, 0, 0) would not; the traction sets the pressure level (no null space).
+// In 3D the slip walls meet at edges, where two constraint normals apply.
+void check_slip_and_traction(int dimension) {
+  fem::FluidSettings settings = fem::testing::newtonian(0.05, 2.0);
+  settings.steady = true;
+  settings.picard_tolerance = 1e-11;
+  settings.max_picard_iterations = 40;
+  settings.petsc_options = "-ksp_type gmres -pc_type lu -pc_factor_shift_type nonzero -ksp_rtol 1e-13";
+  const auto u = vector_expression("1", "0", "0");
+  const auto p = fem::Expression::parse("3");
+  std::vector<fem::BoundaryCondition> bcs = {
+      {"x_min", fem::BoundaryType::velocity, u},
+      {"x_max", fem::BoundaryType::traction, fem::constant_vector(-3, 0, 0)},
+      {"y_min", fem::BoundaryType::slip, fem::constant_vector(0, 0, 0)},
+      {"y_max", fem::BoundaryType::slip, fem::constant_vector(0, 0, 0)}};
+  if (dimension == 3) {
+    bcs.push_back({"z_min", fem::BoundaryType::slip, fem::constant_vector(0, 0, 0)});
+    bcs.push_back({"z_max", fem::BoundaryType::slip, fem::constant_vector(0, 0, 0)});
+  }
+  riley::mesh::BoxSpec spec;
+  spec.cells = {6, 5, 4};
+  spec.split = dimension == 2 ? riley::mesh::BoxSplit::right_diagonal
+                              : riley::mesh::BoxSplit::kuhn_six;
+  spec.jitter = 0.2;
+  const auto mesh = riley::mesh::make_box_mesh(spec);
+  fem::FluidSolver solver(mesh, settings, bcs);
+  const auto report = solver.solve_steady();  // from rest: the inlet data only
+  EXPECT_TRUE(report.converged);
+  const auto e = fem::solution_errors(solver, u, p, 0.0, false);
+  std::printf("slip walls and traction outlet %dD: relative L2 errors u %.2e, p %.2e, Picard %d\n",
+              dimension, e.velocity / e.velocity_norm, e.pressure / e.pressure_norm,
+              report.iterations);
+  // As above: solver tolerances 1e-11 and 1e-13, an inconsistent term gives O(1) errors.
+  EXPECT_LT(e.velocity / e.velocity_norm, 1e-8);
+  EXPECT_LT(e.pressure / e.pressure_norm, 1e-8);
+}
+
 }  // namespace
+
+TEST(SlipAndTraction, UniformFlow2D) { check_slip_and_traction(2); }
+TEST(SlipAndTraction, UniformFlow3D) { check_slip_and_traction(3); }
 
 TEST(LinearSolution, SteadyAsgs2D) { check_linear_solution({2, fem::Stabilization::asgs, false, false}); }
 TEST(LinearSolution, SteadyOss2D) { check_linear_solution({2, fem::Stabilization::oss, false, false}); }
