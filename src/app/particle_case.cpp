@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <stdexcept>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "app/named_choice.hpp"
+#include "history/kernel_fit/kernel_table_file.hpp"
 #include "history/kernel_table.hpp"
 #include "history/window_weights.hpp"
 
@@ -68,6 +70,22 @@ history::Settings read_history(io::CaseFile& c, double time_step) {
   }
   const std::vector<std::string> tables = history::kernel_table_names();
   std::vector<std::string_view> table_names(tables.begin(), tables.end());
+  const std::string given = c.text("forces.history.coefficients", table_names.front());
+  if (given.starts_with("file:")) {
+    // A table written by `riley kernel-fit --output` (docs/kernel-fit.md), relative to the case.
+    const std::filesystem::path path = c.directory() / given.substr(5);
+    try {
+      h.kernel = history::load_kernel_table_file(path.string());
+    } catch (const core::InputError& e) {
+      c.fail("forces.history.coefficients", e.what());
+    }
+    const auto size = static_cast<long long>(h.kernel.size());
+    if (c.integer("forces.history.exponentials", size, 1, 100) != size) {
+      c.fail("forces.history.exponentials",
+             fmt::format("{} has {} exponentials", path.string(), size));
+    }
+    return h;
+  }
   const std::string coefficients =
       c.choice("forces.history.coefficients", table_names.front(), table_names);
   const int exponentials = static_cast<int>(c.integer("forces.history.exponentials", 10, 1, 100));

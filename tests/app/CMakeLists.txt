@@ -8,3 +8,10 @@ set_target_properties(test_cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINAR
 add_dependencies(test_cli riley)
 target_compile_definitions(test_cli PRIVATE RILEY_EXECUTABLE_PATH="$<TARGET_FILE:riley>")
 gtest_discover_tests(test_cli DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit")
+# `riley kernel-fit` and coefficients = "file:PATH.toml" (tests/app/test_kernel_fit_cli.cpp).
+add_executable(test_kernel_fit_cli test_kernel_fit_cli.cpp)
+target_link_libraries(test_kernel_fit_cli PRIVATE riley_options riley_history GTest::gtest_main)
+set_target_properties(test_kernel_fit_cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_dependencies(test_kernel_fit_cli riley)
+target_compile_definitions(test_kernel_fit_cli PRIVATE RILEY_EXECUTABLE_PATH="$<TARGET_FILE:riley>")
+gtest_discover_tests(test_kernel_fit_cli DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit")
