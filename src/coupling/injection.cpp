@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <utility>
@@ -92,9 +93,10 @@ double distance_to_rim(const InletGeometry& g, const Vec3& p) {
   return d;
 }
 
-// Index of the inlet face containing p (p in the inlet's plane), or -1.
-int face_containing(const InletGeometry& g, const Vec3& p, int per_face) {
-  for (std::size_t f = 0; f < g.faces.size(); ++f) {
+// Index of the inlet face among `candidates` containing p (p in the inlet's plane), or -1.
+int face_containing(const InletGeometry& g, const Vec3& p, int per_face,
+                    const std::vector<std::size_t>& candidates) {
+  for (const std::size_t f : candidates) {
     const auto& x = g.faces[f];
     if (per_face == 2) {
       const Vec3 ab = x[1] - x[0];
@@ -133,11 +135,34 @@ std::vector<Vec3> grid_points(const InletGeometry& g, const InjectionSpec& spec,
   const Vec3 e1 = per_face == 2 ? Vec3(-n.y(), n.x(), 0.0) : n.cross(helper).normalized();
   const Vec3 e2 = per_face == 2 ? Vec3::Zero() : n.cross(e1);
   const int reach = static_cast<int>(std::ceil(g.extent / spec.spacing));
+  // Faces binned by the grid cells their bounding box (in the plane's coordinates) overlaps, so
+  // that each grid point tests only the faces near it (10^6 points on 10^4 faces).
+  const int side = 2 * reach + 1;
+  const int rows = per_face == 2 ? 1 : side;
+  std::vector<std::vector<std::size_t>> bins(static_cast<std::size_t>(side) * static_cast<std::size_t>(rows));
+  auto cell = [&](double coordinate) {
+    return std::clamp(static_cast<int>(std::floor(coordinate / spec.spacing + 0.5)) + reach, 0, side - 1);
+  };
+  for (std::size_t f = 0; f < g.faces.size(); ++f) {
+    double lo1 = std::numeric_limits<double>::infinity(), hi1 = -lo1, lo2 = lo1, hi2 = -lo1;
+    for (const Vec3& v : g.faces[f]) {
+      const double c1 = (v - g.centroid).dot(e1), c2 = (v - g.centroid).dot(e2);
+      lo1 = std::min(lo1, c1), hi1 = std::max(hi1, c1), lo2 = std::min(lo2, c2), hi2 = std::max(hi2, c2);
+    }
+    const double pad = 1e-9 * g.extent;
+    for (int j = per_face == 2 ? 0 : cell(lo2 - pad); j <= (per_face == 2 ? 0 : cell(hi2 + pad)); ++j) {
+      for (int i = cell(lo1 - pad); i <= cell(hi1 + pad); ++i) {
+        bins[static_cast<std::size_t>(j) * static_cast<std::size_t>(side) + static_cast<std::size_t>(i)].push_back(f);
+      }
+    }
+  }
   std::vector<Vec3> points;
   for (int j = per_face == 2 ? 0 : -reach; j <= (per_face == 2 ? 0 : reach); ++j) {
     for (int i = -reach; i <= reach; ++i) {
       const Vec3 p = g.centroid + (i * spec.spacing) * e1 + (j * spec.spacing) * e2;
-      if (face_containing(g, p, per_face) < 0) continue;
+      const auto& near = bins[static_cast<std::size_t>(per_face == 2 ? 0 : j + reach) * static_cast<std::size_t>(side) +
+                              static_cast<std::size_t>(i + reach)];
+      if (face_containing(g, p, per_face, near) < 0) continue;
       if (distance_to_rim(g, p) < spec.wall_gap) continue;
       points.push_back(p);
     }
