@@ -3,6 +3,7 @@
 // integrated by the particle engine's semi-implicit Adams–Bashforth scheme (thesis Eq. A.2).
 // Outputs (in the output directory):
 //   trajectories.csv   t,id,x,y,z,vx,vy,vz,wx,wy,wz (SI), every output.trajectories steps
+//   (every series also at the steps of [output] times and at the last step)
 //   dem.csv            t,contacts,wall_contacts,kinetic_energy,elastic_energy,impacts,
 //                      wall_impacts,neighbour_builds, every dem.output.summary steps
 //   fluxes.csv         t,surface,crossings_positive,crossings_negative,net (same steps)
@@ -12,6 +13,7 @@
 //   wear_<wall>.vtu    impact wear of the triangulated walls with wear = true (Eq. A.3)
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -48,7 +50,9 @@ class DemOutputs {
   }
 
   void write(const particles::MreIntegrator& m, long step, bool last) {
-    auto due = [&](long every) { return last || (every > 0 && step % every == 0); };
+    // [output] times add output steps to every series (as in the particle runner).
+    const bool extra = std::binary_search(settings_.steps.begin(), settings_.steps.end(), step);
+    auto due = [&](long every) { return last || extra || (every > 0 && step % every == 0); };
     if (due(settings_.trajectories_every)) write_trajectories(m);
     if (due(dem_.summary_every)) write_summary(m);
     if (due(settings_.vtp_every)) write_vtp(m, step);
