@@ -5,6 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
+# ctest runs several OpenMP test programs at once: threads that spin while they wait for a barrier
+# would take the cores from the others (measured 8x slower DEM steps on 2 shared cores).
+export OMP_WAIT_POLICY=passive
 
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$jobs"

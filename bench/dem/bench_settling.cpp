@@ -1,6 +1,6 @@
-// 10^5 spheres (47 × 47 × 45 = 99 405) in a box of six planes under gravity, Hertz–Mindlin contacts (damping from
-// e = 0.3, Coulomb μ = 0.5 with tangential history), integrated by velocity Verlet on 2 OpenMP
-// threads: wall time per step and contacts per second (docs/benchmarks/dem.md).
+// 10^5 spheres (47 × 47 × 45 = 99 405) in a box of six planes under gravity, Hertz–Mindlin contacts
+// (damping from e = 0.3, Coulomb μ = 0.5 with tangential history), integrated by velocity Verlet on
+// 2 OpenMP threads: wall time per step and contacts per second (docs/benchmarks/dem.md).
 //   packed   a touching simple cubic stack (spacing 2a(1 − 1e-4)): 6 contacts per interior
 //            sphere from the first step, the bed compressing under its weight — the dense
 //            stage of settling that dominates its cost;
@@ -21,10 +21,10 @@ namespace {
 using namespace riley;
 using namespace riley::dem;
 
-constexpr double kRadius = 1e-3;    // m
-constexpr double kDensity = 2500;   // kg/m³
-constexpr double kGravity = 9.81;   // m/s²
-constexpr int kPerRow = 47;         // spheres per lattice row: 47² per layer
+constexpr double kRadius = 1e-3;   // m
+constexpr double kDensity = 2500;  // kg/m³
+constexpr double kGravity = 9.81;  // m/s²
+constexpr int kPerRow = 47;        // spheres per lattice row: 47² per layer
 
 struct Box {
   double side, height;
@@ -92,14 +92,26 @@ void settling_box(benchmark::State& state, double spacing_over_diameter) {
       static_cast<double>(model.neighbours().build_count() - builds_before);
 }
 
-void BM_SettlingPacked(benchmark::State& state) { settling_box(state, 1 - 1e-4); }
-void BM_SettlingPoured(benchmark::State& state) { settling_box(state, 1.1); }
+void BM_SettlingPacked(benchmark::State& state) {
+  settling_box(state, 1 - 1e-4);
+}
+void BM_SettlingPoured(benchmark::State& state) {
+  settling_box(state, 1.1);
+}
 
 // Argument: layers of 47² spheres (5: 11 045 spheres, 45: 99 405).
-BENCHMARK(BM_SettlingPacked)->Arg(5)->Arg(45)->Unit(benchmark::kMillisecond)
-    ->Iterations(200)->UseRealTime();
-BENCHMARK(BM_SettlingPoured)->Arg(5)->Arg(45)->Unit(benchmark::kMillisecond)
-    ->Iterations(200)->UseRealTime();
+BENCHMARK(BM_SettlingPacked)
+    ->Arg(5)
+    ->Arg(45)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(200)
+    ->UseRealTime();
+BENCHMARK(BM_SettlingPoured)
+    ->Arg(5)
+    ->Arg(45)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(200)
+    ->UseRealTime();
 
 }  // namespace
 

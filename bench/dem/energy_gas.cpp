@@ -18,9 +18,10 @@ int main(int argc, char** argv) {
   const riley::dem::testing::GasResult r = riley::dem::testing::run_elastic_gas(count, steps);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("elastic gas: %zu spheres, %ld steps of %.4g s (t_c = %.4g s at the largest "
-              "speed), ~%ld collisions per particle\n",
-              count, steps, r.time_step, r.contact_duration, r.collisions_per_particle);
+  std::printf(
+      "elastic gas: %zu spheres, %ld steps of %.4g s (t_c = %.4g s at the largest "
+      "speed), ~%ld collisions per particle\n",
+      count, steps, r.time_step, r.contact_duration, r.collisions_per_particle);
   std::printf("worst |E(t)/E(0) - 1| = %.3e   (requirement 1e-4)   wall time %.1f s\n",
               r.worst_relative_error, wall);
   return r.worst_relative_error < 1e-4 ? 0 : 1;

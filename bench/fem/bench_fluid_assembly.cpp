@@ -18,7 +18,8 @@ std::vector<fem::BoundaryCondition> walls(int dim) {
     names.push_back("z_max");
   }
   std::vector<fem::BoundaryCondition> bcs;
-  for (const auto& n : names) bcs.push_back({n, fem::BoundaryType::no_slip, fem::constant_vector(0, 0, 0)});
+  for (const auto& n : names)
+    bcs.push_back({n, fem::BoundaryType::no_slip, fem::constant_vector(0, 0, 0)});
   return bcs;
 }
 
@@ -32,8 +33,8 @@ void BM_Assembly(benchmark::State& state, int dim, fem::ViscousResidual viscous)
   settings.rheology.viscosity = 1e-3;
   settings.viscous_residual = viscous;
   fem::FluidSolver solver(mesh, settings, walls(dim));
-  solver.set_initial_velocity({fem::Expression::parse("sin(3*y)"), fem::Expression::parse("cos(2*x)"),
-                               fem::Expression::parse("x*y")});
+  solver.set_initial_velocity({fem::Expression::parse("sin(3*y)"),
+                               fem::Expression::parse("cos(2*x)"), fem::Expression::parse("x*y")});
   for (auto _ : state) solver.assemble_system(0.01);
   state.SetItemsProcessed(state.iterations() * mesh.element_count());
   state.counters["elements"] = static_cast<double>(mesh.element_count());
@@ -45,9 +46,18 @@ void BM_Assembly(benchmark::State& state, int dim, fem::ViscousResidual viscous)
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_Assembly, 2d, 2, fem::ViscousResidual::projected_stress)
-    ->Arg(64)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond);
+    ->Arg(64)
+    ->Arg(256)
+    ->Arg(512)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Assembly, 3d, 3, fem::ViscousResidual::projected_stress)
-    ->Arg(12)->Arg(24)->Arg(48)->Arg(56)->Unit(benchmark::kMillisecond);
+    ->Arg(12)
+    ->Arg(24)
+    ->Arg(48)
+    ->Arg(56)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Assembly, 3d_plain, 3, fem::ViscousResidual::dropped)
-    ->Arg(24)->Arg(48)->Unit(benchmark::kMillisecond);
+    ->Arg(24)
+    ->Arg(48)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -34,10 +34,11 @@ const Mesh& shared_mesh() {
 
 std::size_t mesh_bytes(const Mesh& m) {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(m.coordinates) + bytes(m.elements) + bytes(m.element_volumes) + bytes(m.shape_gradients) +
-         bytes(m.element_sizes) + bytes(m.node_elements.offsets) + bytes(m.node_elements.items) +
-         bytes(m.element_neighbours) + bytes(m.node_neighbours.offsets) + bytes(m.node_neighbours.items) +
-         bytes(m.edges) + bytes(m.boundary_faces) + bytes(m.boundary_face_element) + bytes(m.boundary_face_normals) +
+  return bytes(m.coordinates) + bytes(m.elements) + bytes(m.element_volumes) +
+         bytes(m.shape_gradients) + bytes(m.element_sizes) + bytes(m.node_elements.offsets) +
+         bytes(m.node_elements.items) + bytes(m.element_neighbours) +
+         bytes(m.node_neighbours.offsets) + bytes(m.node_neighbours.items) + bytes(m.edges) +
+         bytes(m.boundary_faces) + bytes(m.boundary_face_element) + bytes(m.boundary_face_normals) +
          bytes(m.boundary_face_areas);
 }
 
@@ -71,7 +72,8 @@ void BM_LocateWithoutHints(benchmark::State& state) {
     benchmark::DoNotOptimize(found.data());
   }
   state.SetItemsProcessed(state.iterations() * 1'000'000);
-  state.counters["locator_bytes_per_element"] = static_cast<double>(locator.memory_bytes()) / m.element_count();
+  state.counters["locator_bytes_per_element"] =
+      static_cast<double>(locator.memory_bytes()) / m.element_count();
 }
 BENCHMARK(BM_LocateWithoutHints)->Unit(benchmark::kMillisecond);
 

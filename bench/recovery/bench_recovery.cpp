@@ -34,7 +34,8 @@ const mesh::Mesh& shared_mesh() {
 }
 
 const std::vector<double>& shared_velocity() {
-  static const std::vector<double> u = evaluate_at_nodes(TestField::ethier_steinman, shared_mesh().coordinates).velocity;
+  static const std::vector<double> u =
+      evaluate_at_nodes(TestField::ethier_steinman, shared_mesh().coordinates).velocity;
   return u;
 }
 
@@ -69,8 +70,9 @@ void BM_Pass(benchmark::State& state) {
   state.counters["nodes"] = r.nodes;
   state.counters["bytes_per_node"] = static_cast<double>(r.memory_bytes) / r.nodes;
   state.counters["cg_max_iterations"] = r.max_iterations;
-  state.counters["s_per_node"] =
-      benchmark::Counter(static_cast<double>(r.nodes), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["s_per_node"] = benchmark::Counter(
+      static_cast<double>(r.nodes),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void methods(benchmark::internal::Benchmark* b) {

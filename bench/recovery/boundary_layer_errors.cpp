@@ -29,8 +29,8 @@ struct SplitError {
 };
 
 // Volume-weighted relative L² error, split by `interior[a]`.
-SplitError split_error(std::span<const double> approximate, std::span<const double> exact, std::span<const double> volumes,
-                       const std::vector<bool>& interior) {
+SplitError split_error(std::span<const double> approximate, std::span<const double> exact,
+                       std::span<const double> volumes, const std::vector<bool>& interior) {
   double error[2] = {0.0, 0.0}, norm = 0.0;
   for (std::size_t a = 0; a < volumes.size(); ++a) {
     for (int c = 0; c < 3; ++c) {
@@ -39,14 +39,16 @@ SplitError split_error(std::span<const double> approximate, std::span<const doub
       norm += volumes[a] * exact[3 * a + c] * exact[3 * a + c];
     }
   }
-  return {std::sqrt((error[0] + error[1]) / norm), std::sqrt(error[0] / norm), std::sqrt(error[1] / norm)};
+  return {std::sqrt((error[0] + error[1]) / norm), std::sqrt(error[0] / norm),
+          std::sqrt(error[1] / norm)};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 5) {
-    fmt::print(stderr, "usage: boundary_layer_errors FAMILY FIELD METHOD [--jitter F] n1 [n2 ...]\n");
+    fmt::print(stderr,
+               "usage: boundary_layer_errors FAMILY FIELD METHOD [--jitter F] n1 [n2 ...]\n");
     return 2;
   }
   try {
@@ -55,7 +57,8 @@ int main(int argc, char** argv) {
     const Method method = parse_method(argv[3]);
     const char* source = std::getenv("RILEY_SOURCE_DIR");
     const std::filesystem::path geo =
-        std::filesystem::path(source != nullptr ? source : RILEY_SOURCE_DIR_DEFAULT) / "examples/recovery/cube.geo";
+        std::filesystem::path(source != nullptr ? source : RILEY_SOURCE_DIR_DEFAULT) /
+        "examples/recovery/cube.geo";
     const auto work = std::filesystem::temp_directory_path() / "riley_boundary_layer_errors";
     int first_level = 4;
     double jitter = 0.0;
@@ -69,10 +72,12 @@ int main(int argc, char** argv) {
       mesh::BoxSpec spec;
       spec.cells = {n, n, n};
       spec.upper = Vec3(4.0, 4.0, 4.0);
-      spec.split = family == MeshFamily::regular_conformal ? mesh::BoxSplit::kuhn_six : mesh::BoxSplit::five_uniform;
+      spec.split = family == MeshFamily::regular_conformal ? mesh::BoxSplit::kuhn_six
+                                                           : mesh::BoxSplit::five_uniform;
       spec.jitter = jitter;
-      const mesh::Mesh m = jitter > 0.0 && family != MeshFamily::irregular ? mesh::make_box_mesh(spec)
-                                                                           : make_study_mesh(family, n, geo, work);
+      const mesh::Mesh m = jitter > 0.0 && family != MeshFamily::irregular
+                               ? mesh::make_box_mesh(spec)
+                               : make_study_mesh(family, n, geo, work);
       const NodalTestField exact = evaluate_at_nodes(field, m.coordinates);
       const auto recovery = make_recovery(method, m);
       const VelocityDerivatives d = recover_velocity_derivatives(*recovery, exact.velocity, true);
@@ -85,7 +90,8 @@ int main(int argc, char** argv) {
         interior[static_cast<std::size_t>(a)] = distance > layer;
       }
       for (const auto& [name, approximate, exact_values] :
-           {std::tuple{"laplacian", &d.laplacian, &exact.laplacian}, std::tuple{"convective", &d.convective, &exact.convective}}) {
+           {std::tuple{"laplacian", &d.laplacian, &exact.laplacian},
+            std::tuple{"convective", &d.convective, &exact.convective}}) {
         const SplitError e = split_error(*approximate, *exact_values, volumes, interior);
         fmt::print("{},{},{:.4e},{:.4e},{:.4e}\n", n, name, e.all, e.boundary_layer, e.interior);
       }

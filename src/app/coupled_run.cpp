@@ -90,13 +90,15 @@ std::vector<coupling::BoundarySpec> read_boundaries(io::CaseFile& c) {
     specs.push_back(std::move(b));
   }
   if (specs.empty()) {
-    c.fail("boundaries", "give the role of every named boundary of the mesh, e.g. "
-                         "[boundaries] inlet = \"inlet\", outlet = \"outlet\", wall = \"wall\"");
+    c.fail("boundaries",
+           "give the role of every named boundary of the mesh, e.g. "
+           "[boundaries] inlet = \"inlet\", outlet = \"outlet\", wall = \"wall\"");
   }
   constexpr std::array<std::string_view, 2> kWalls{"deposit", "contact"};
   if (c.choice("particles.walls", "deposit", kWalls) == "contact") {
-    c.fail("particles.walls", "DEM wall contacts are not available in the frozen_flow runner yet "
-                              "(the library has them: coupling::add_contact_walls); use \"deposit\"");
+    c.fail("particles.walls",
+           "DEM wall contacts are not available in the frozen_flow runner yet "
+           "(the library has them: coupling::add_contact_walls); use \"deposit\"");
   }
   return specs;
 }
@@ -115,29 +117,34 @@ std::vector<double> read_stored_velocity(io::CaseFile& c, const mesh::Mesh& mesh
   const auto nodes = static_cast<std::size_t>(mesh.node_count());
   if (vtu.point_count != nodes) {
     c.fail("flow.file", fmt::format("the stored flow has {} points and the mesh {} nodes: a flow "
-                                    "from another mesh", vtu.point_count, nodes));
+                                    "from another mesh",
+                                    vtu.point_count, nodes));
   }
   double extent = 0;
-  for (mesh::Index n = 0; n < mesh.node_count(); ++n) extent = std::max(extent, mesh.node(n).norm());
+  for (mesh::Index n = 0; n < mesh.node_count(); ++n)
+    extent = std::max(extent, mesh.node(n).norm());
   for (std::size_t n = 0; n < nodes; ++n) {
     const Vec3 stored(vtu.points[3 * n], vtu.points[3 * n + 1], vtu.points[3 * n + 2]);
-    if ((stored - mesh.node(static_cast<mesh::Index>(n))).norm() > 1e-9 * std::max(extent, 1e-300)) {
+    if ((stored - mesh.node(static_cast<mesh::Index>(n))).norm() >
+        1e-9 * std::max(extent, 1e-300)) {
       c.fail("flow.file", fmt::format("point {} of the stored flow is not node {} of the mesh: a "
-                                      "flow from another mesh (or another node order)", n, n));
+                                      "flow from another mesh (or another node order)",
+                                      n, n));
     }
   }
   for (const io::DataArray& d : vtu.point_data) {
     if (d.name != array) continue;
     const auto* values = std::get_if<std::vector<double>>(&d.values);
     if (values == nullptr || d.components != 3) {
-      c.fail("flow.velocity", fmt::format("point data '{}' is not a 3-component float array", array));
+      c.fail("flow.velocity",
+             fmt::format("point data '{}' is not a 3-component float array", array));
     }
     return *values;
   }
   std::string known;
   for (const io::DataArray& d : vtu.point_data) known += (known.empty() ? "" : ", ") + d.name;
-  c.fail("flow.velocity", fmt::format("{} has no point data '{}' (it has: {})", path.string(), array,
-                                      known.empty() ? "none" : known));
+  c.fail("flow.velocity", fmt::format("{} has no point data '{}' (it has: {})", path.string(),
+                                      array, known.empty() ? "none" : known));
 }
 
 // The fluid state at the nodes: a stored velocity with recovered derivatives, or the nodal
@@ -158,11 +165,13 @@ coupling::NodalFlowState read_flow_state(io::CaseFile& c, const mesh::Mesh& mesh
   std::vector<std::string_view> names;
   for (const auto& info : recovery::recovery_methods()) names.push_back(info.name);
   const std::string method = c.choice("flow.recovery", "ppr", names);
-  auto recovery = recovery::make_recovery(recovery::parse_method(method, c.where("flow.recovery")), mesh);
+  auto recovery =
+      recovery::make_recovery(recovery::parse_method(method, c.where("flow.recovery")), mesh);
   return coupling::recover_flow_state(*recovery, velocity, 0.0, laplacian);
 }
 
-coupling::InjectionSpec read_injection(io::CaseFile& c, std::size_t index, double start, double end) {
+coupling::InjectionSpec read_injection(io::CaseFile& c, std::size_t index, double start,
+                                       double end) {
   const std::string key = fmt::format("injection[{}]", index);
   coupling::InjectionSpec s;
   s.where = c.where(key + ".boundary");
@@ -192,7 +201,8 @@ coupling::InjectionSpec read_injection(io::CaseFile& c, std::size_t index, doubl
     case coupling::SizeDistribution::uniform:
       s.size.min_radius = c.number(key + ".min_radius", NumberRule::positive(), "m");
       s.size.max_radius = c.number(key + ".max_radius", NumberRule::positive(), "m");
-      if (s.size.max_radius < s.size.min_radius) c.fail(key + ".max_radius", "must be >= min_radius");
+      if (s.size.max_radius < s.size.min_radius)
+        c.fail(key + ".max_radius", "must be >= min_radius");
       s.size.radius = s.size.max_radius;
       break;
   }
@@ -237,10 +247,14 @@ void check_time_step(io::CaseFile& c, const particles::MreModel& model, double t
 std::string_view status_name(particles::ParticleStatus s) {
   switch (s) {
     case particles::ParticleStatus::active:
-    case particles::ParticleStatus::outside: return "inside";
-    case particles::ParticleStatus::exited: return "exited";
-    case particles::ParticleStatus::deposited: return "deposited";
-    case particles::ParticleStatus::lost: return "lost";
+    case particles::ParticleStatus::outside:
+      return "inside";
+    case particles::ParticleStatus::exited:
+      return "exited";
+    case particles::ParticleStatus::deposited:
+      return "deposited";
+    case particles::ParticleStatus::lost:
+      return "lost";
   }
   return "?";
 }
@@ -289,7 +303,8 @@ class FrozenFlowOutputs {
 
   // One row per released particle.
   void write_particles(const coupling::ParticleTracker& t) {
-    io::CsvSeries out(dir_ / "particles.csv", "id,status,boundary,t,x,y,z,vx,vy,vz,radius,x0,y0,z0");
+    io::CsvSeries out(dir_ / "particles.csv",
+                      "id,status,boundary,t,x,y,z,vx,vy,vz,radius,x0,y0,z0");
     const particles::ParticleStore& s = t.integrator().particles();
     std::map<std::size_t, const coupling::FateRecord*> record_of;
     for (const coupling::FateRecord& r : t.fates().records()) record_of[r.index] = &r;
@@ -387,8 +402,8 @@ int run_frozen_flow_case(io::CaseFile& c, const RunContext& context) {
   const long vtp_every = c.integer("output.vtp", 100, 0, 1'000'000'000);
   c.reject_unknown_keys();
 
-  core::info("riley: {} particles through a frozen flow on {} elements, {} steps of {} s", tracker.planned_count(),
-             mesh.element_count(), step_count, dt);
+  core::info("riley: {} particles through a frozen flow on {} elements, {} steps of {} s",
+             tracker.planned_count(), mesh.element_count(), step_count, dt);
   prepare_output(c, context);
   FrozenFlowOutputs outputs(context.output_directory, boundaries);
   core::install_interrupt_handler();
@@ -411,9 +426,11 @@ int run_frozen_flow_case(io::CaseFile& c, const RunContext& context) {
   outputs.write_particles(tracker);
   const coupling::FateCounts counts = tracker.counts();
   const double wall = timer.seconds();
-  core::info("riley: {} particles injected: {} inside, {} exited, {} deposited, {} lost; {:.3g} "
-             "particle-steps/s", counts.injected, counts.inside, counts.total_exited(),
-             counts.total_deposited(), counts.lost, wall > 0 ? particle_steps / wall : 0.0);
+  core::info(
+      "riley: {} particles injected: {} inside, {} exited, {} deposited, {} lost; {:.3g} "
+      "particle-steps/s",
+      counts.injected, counts.inside, counts.total_exited(), counts.total_deposited(), counts.lost,
+      wall > 0 ? particle_steps / wall : 0.0);
   core::info("riley: results in {}/", context.output_directory.string());
   if (core::interrupt_requested()) return 128 + core::interrupt_signal();
   return 0;

@@ -33,7 +33,8 @@ dem::Material read_material(io::CaseFile& c, const std::string& key, const std::
 dem::PairProperties read_pair(io::CaseFile& c, const std::string& key,
                               const dem::PairProperties& fallback) {
   dem::PairProperties p;
-  p.restitution = c.number(key + ".restitution", fallback.restitution, NumberRule::between(0.01, 1.0));
+  p.restitution =
+      c.number(key + ".restitution", fallback.restitution, NumberRule::between(0.01, 1.0));
   p.friction = c.number(key + ".friction", fallback.friction, NumberRule::non_negative());
   p.rolling_friction =
       c.number(key + ".rolling_friction", fallback.rolling_friction, NumberRule::non_negative());
@@ -79,16 +80,18 @@ dem::Wall read_wall(io::CaseFile& c, const std::string& key, const dem::Material
     if (!(axis.norm() > 0)) c.fail(key + ".axis", "the axis must not be zero");
     const double radius = c.number(key + ".radius", NumberRule::positive(), "m");
     w = dem::Wall::cylinder(point, axis, radius, c.flag(key + ".inside", true));
-    if (c.has(key + ".axial_min")) w.axial_min = c.number(key + ".axial_min", NumberRule::any(), "m");
-    if (c.has(key + ".axial_max")) w.axial_max = c.number(key + ".axial_max", NumberRule::any(), "m");
+    if (c.has(key + ".axial_min"))
+      w.axial_min = c.number(key + ".axial_min", NumberRule::any(), "m");
+    if (c.has(key + ".axial_max"))
+      w.axial_max = c.number(key + ".axial_max", NumberRule::any(), "m");
     read_motion(c, key, w, point);
   } else {
     std::filesystem::path file = c.text(key + ".file");
     if (file.is_relative()) file = c.directory() / file;
     const std::string boundary = c.text(key + ".boundary", "");
     try {
-      w = dem::Wall::triangles(std::make_shared<dem::TriangleSurface>(
-          dem::TriangleSurface::from_gmsh(file, boundary)));
+      w = dem::Wall::triangles(
+          std::make_shared<dem::TriangleSurface>(dem::TriangleSurface::from_gmsh(file, boundary)));
     } catch (const core::InputError& e) {
       c.fail(key + ".file", e.what());
     }
@@ -114,7 +117,8 @@ std::unique_ptr<DemCase> read_dem_case(io::CaseFile& c, const ParticleCase& pc) 
   for (std::size_t i = 0; i < c.table_count("dem.materials"); ++i) {
     const std::string key = fmt::format("dem.materials[{}]", i);
     const std::string name = c.text(key + ".name");
-    if (table.find(name) >= 0) c.fail(key + ".name", fmt::format("material '{}' is defined twice", name));
+    if (table.find(name) >= 0)
+      c.fail(key + ".name", fmt::format("material '{}' is defined twice", name));
     table.add(read_material(c, key, name, &base), base_pair);
   }
   for (std::size_t i = 0; i < c.table_count("dem.pairs"); ++i) {
@@ -125,11 +129,12 @@ std::unique_ptr<DemCase> read_dem_case(io::CaseFile& c, const ParticleCase& pc) 
   }
 
   dem::ContactModelSettings settings;
-  settings.contact.law = read_choice(c, "dem.contact", dem::ContactLaw::hertz_mindlin,
-                                     dem::contact_law_names);
+  settings.contact.law =
+      read_choice(c, "dem.contact", dem::ContactLaw::hertz_mindlin, dem::contact_law_names);
   settings.contact.tangential_damping = c.flag("dem.tangential_damping", true);
   if (settings.contact.law == dem::ContactLaw::linear) {
-    settings.contact.normal_stiffness = c.number("dem.normal_stiffness", NumberRule::positive(), "N/m");
+    settings.contact.normal_stiffness =
+        c.number("dem.normal_stiffness", NumberRule::positive(), "N/m");
     settings.contact.tangential_stiffness_ratio =
         c.number("dem.tangential_stiffness_ratio", 2.0 / 7.0, NumberRule::positive());
   }
@@ -139,7 +144,8 @@ std::unique_ptr<DemCase> read_dem_case(io::CaseFile& c, const ParticleCase& pc) 
   settings.added_mass_density = pc.model.forces.added_mass ? 0.5 * pc.model.fluid.density : 0.0;
 
   dem->max_impact_speed = c.number("dem.max_impact_speed", NumberRule::positive(), "m/s");
-  dem->rule.steps_per_contact = static_cast<int>(c.integer("dem.steps_per_contact", 20, 15, 100000));
+  dem->rule.steps_per_contact =
+      static_cast<int>(c.integer("dem.steps_per_contact", 20, 15, 100000));
   dem->rule.safety_factor = c.number("dem.safety_factor", 0.8, NumberRule::between(0.01, 1.0));
   dem->overlap_tolerance = c.number("dem.overlap_tolerance", 0.01, NumberRule::between(0.0, 1.0));
   dem->summary_every = c.integer("dem.output.summary", 100, 1, 1'000'000'000);
@@ -178,14 +184,16 @@ std::unique_ptr<DemCase> read_dem_case(io::CaseFile& c, const ParticleCase& pc) 
       const Vec3 centre = c.vector3(key + ".center", NumberRule::any(), "m");
       const Vec3 u = c.vector3(key + ".half_u", NumberRule::any(), "m");
       const Vec3 v = c.vector3(key + ".half_v", NumberRule::any(), "m");
-      if (!(u.cross(v).norm() > 0)) c.fail(key + ".half_v", "half_u and half_v must not be parallel");
+      if (!(u.cross(v).norm() > 0))
+        c.fail(key + ".half_v", "half_u and half_v must not be parallel");
       dem->fluxes.add_surface(name, dem::rectangle_surface(centre, u, v));
     } else {
       std::filesystem::path file = c.text(key + ".file");
       if (file.is_relative()) file = c.directory() / file;
       try {
-        dem->fluxes.add_surface(name, std::make_shared<dem::TriangleSurface>(
-                                          dem::TriangleSurface::from_gmsh(file, c.text(key + ".boundary", ""))));
+        dem->fluxes.add_surface(
+            name, std::make_shared<dem::TriangleSurface>(
+                      dem::TriangleSurface::from_gmsh(file, c.text(key + ".boundary", ""))));
       } catch (const core::InputError& e) {
         c.fail(key + ".file", e.what());
       }
@@ -214,10 +222,12 @@ void attach_dem(DemCase& dem, particles::MreIntegrator& integrator, const Partic
   }
   std::vector<std::uint8_t> analytic(materials.size(), 0);
   for (long long id : dem.analytic_ids) {
-    if (id >= 0 && static_cast<std::size_t>(id) < analytic.size()) analytic[static_cast<std::size_t>(id)] = 1;
+    if (id >= 0 && static_cast<std::size_t>(id) < analytic.size())
+      analytic[static_cast<std::size_t>(id)] = 1;
   }
   if (dem.analytic_every > 0) {
-    for (std::size_t i = 0; i < analytic.size(); i += static_cast<std::size_t>(dem.analytic_every)) {
+    for (std::size_t i = 0; i < analytic.size();
+         i += static_cast<std::size_t>(dem.analytic_every)) {
       analytic[i] = 1;
     }
   }
@@ -261,8 +271,9 @@ void check_dem_start(const DemCase& dem, const particles::MreIntegrator& integra
     while (index < s.size() && s.id[index] != o.particle) ++index;
     const std::string key = release_key_of(dem, c, index);
     const std::string partner =
-        o.partner >= 0 ? fmt::format("particle {}", o.partner)
-                       : fmt::format("wall '{}'", dem.wall_names[static_cast<std::size_t>(-1 - o.partner)]);
+        o.partner >= 0
+            ? fmt::format("particle {}", o.partner)
+            : fmt::format("wall '{}'", dem.wall_names[static_cast<std::size_t>(-1 - o.partner)]);
     c.fail(key, fmt::format("{}: {} initial overlap{} above dem.overlap_tolerance = {} × radius; "
                             "the largest is {:.4g} m ({:.3g} × radius) between particle {} and "
                             "{}: move the particles apart (or raise dem.overlap_tolerance)",
@@ -282,10 +293,11 @@ void check_dem_start(const DemCase& dem, const particles::MreIntegrator& integra
   }
   const double recommended = dem::dem_time_step(tc, dem.rule);
   if (time_step > recommended * (1 + 1e-9)) {
-    core::warn("time.step = {} s resolves the shortest contact ({:.4g} s at {} m/s) with {:.1f} "
-               "steps; dem.steps_per_contact = {} with safety factor {} asks for {:.4g} s",
-               time_step, tc, dem.max_impact_speed, tc / time_step, dem.rule.steps_per_contact,
-               dem.rule.safety_factor, recommended);
+    core::warn(
+        "time.step = {} s resolves the shortest contact ({:.4g} s at {} m/s) with {:.1f} "
+        "steps; dem.steps_per_contact = {} with safety factor {} asks for {:.4g} s",
+        time_step, tc, dem.max_impact_speed, tc / time_step, dem.rule.steps_per_contact,
+        dem.rule.safety_factor, recommended);
   }
 }
 

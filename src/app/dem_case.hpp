@@ -26,14 +26,14 @@ namespace riley::app {
 struct DemCase {
   std::unique_ptr<dem::ContactModel> model;
   dem::FluxCounter fluxes;
-  double max_impact_speed = 1;       // m/s, for the time-step check (thesis §A.2)
-  dem::TimeStepRule rule;            // steps per contact, safety factor
-  double overlap_tolerance = 0.01;   // initial overlaps allowed, × radius
+  double max_impact_speed = 1;      // m/s, for the time-step check (thesis §A.2)
+  dem::TimeStepRule rule;           // steps per contact, safety factor
+  double overlap_tolerance = 0.01;  // initial overlaps allowed, × radius
   std::vector<std::string> wall_names;
-  std::vector<int> release_materials;     // material of each [[particles.release]]
-  std::vector<long long> analytic_ids;    // [dem] analytic_particles
-  long analytic_every = 0;                // [dem] analytic_every: every N-th particle
-  long summary_every = 100;               // steps between rows of dem.csv
+  std::vector<int> release_materials;   // material of each [[particles.release]]
+  std::vector<long long> analytic_ids;  // [dem] analytic_particles
+  long analytic_every = 0;              // [dem] analytic_every: every N-th particle
+  long summary_every = 100;             // steps between rows of dem.csv
   // (release index, particle count) in store order, set by attach_dem: names the release of a
   // particle in messages.
   std::vector<std::pair<std::size_t, std::size_t>> store_releases;

@@ -65,7 +65,8 @@ class DemOutputs {
     for (std::size_t p = 0; p < m.active_count(); ++p) {
       trajectories_.field(m.time());
       trajectories_.field(static_cast<long long>(s.id[p]));
-      for (double v : {s.x[p], s.y[p], s.z[p], s.vx[p], s.vy[p], s.vz[p], s.wx[p], s.wy[p], s.wz[p]}) {
+      for (double v :
+           {s.x[p], s.y[p], s.z[p], s.vx[p], s.vy[p], s.vz[p], s.wx[p], s.wy[p], s.wz[p]}) {
         trajectories_.field(v);
       }
       trajectories_.end_row();
@@ -108,7 +109,8 @@ class DemOutputs {
     const particles::ParticleStore& s = m.particles();
     const std::size_t n = m.active_count();
     io::PolyData data;
-    std::vector<double> velocity, spin, radius(s.radius.begin(), s.radius.begin() + static_cast<std::ptrdiff_t>(n));
+    std::vector<double> velocity, spin,
+        radius(s.radius.begin(), s.radius.begin() + static_cast<std::ptrdiff_t>(n));
     std::vector<std::int64_t> id(s.id.begin(), s.id.begin() + static_cast<std::ptrdiff_t>(n));
     for (std::size_t p = 0; p < n; ++p) {
       data.points.insert(data.points.end(), {s.x[p], s.y[p], s.z[p]});
@@ -181,10 +183,11 @@ int run_dem_case(io::CaseFile& c, const RunContext& context) {
   });
   progress.finish();
   const double wall = timer.seconds();
-  core::info("riley: {} {} steps in {:.3g} s wall, {:.3g} contacts/s; {} impacts recorded ({} lost)",
-             core::interrupt_requested() ? "interrupted after" : "done:", integrator.step_count(),
-             wall, wall > 0 ? contacts / wall : 0.0, dem->model->impacts().records().size(),
-             dem->model->impacts().lost_impacts());
+  core::info(
+      "riley: {} {} steps in {:.3g} s wall, {:.3g} contacts/s; {} impacts recorded ({} lost)",
+      core::interrupt_requested() ? "interrupted after" : "done:", integrator.step_count(), wall,
+      wall > 0 ? contacts / wall : 0.0, dem->model->impacts().records().size(),
+      dem->model->impacts().lost_impacts());
   core::info("riley: results in {}/", context.output_directory.string());
   if (core::interrupt_requested()) return 128 + core::interrupt_signal();
   return 0;

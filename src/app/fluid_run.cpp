@@ -124,9 +124,11 @@ int run_fluid_case(io::CaseFile& c, const RunContext& context) {
   for (std::size_t k = 0; k < fc.output.force_boundaries.size(); ++k) {
     const std::string& name = fc.output.force_boundaries[k];
     const std::string key = fmt::format("output.forces[{}].boundary", k);
-    const auto it = std::find_if(conditions.begin(), conditions.end(),
-                                 [&](const fem::BoundaryCondition& bc) { return bc.boundary == name; });
-    if (it == conditions.end()) c.fail(key, "no boundary named '" + name + "' in [fluid.boundaries]");
+    const auto it =
+        std::find_if(conditions.begin(), conditions.end(),
+                     [&](const fem::BoundaryCondition& bc) { return bc.boundary == name; });
+    if (it == conditions.end())
+      c.fail(key, "no boundary named '" + name + "' in [fluid.boundaries]");
     if (it->type != fem::BoundaryType::no_slip && it->type != fem::BoundaryType::velocity) {
       c.fail(key, "forces are computed on velocity or no_slip boundaries (reactions); '" + name +
                       "' is of type " + std::string(fem::to_string(it->type)));
@@ -148,11 +150,13 @@ int run_fluid_case(io::CaseFile& c, const RunContext& context) {
   solver.set_initial_velocity(fc.initial_velocity);
   if (fc.initial_pressure) solver.set_initial_pressure(*fc.initial_pressure);
 
-  core::info("riley: fluid on {} ({} nodes, {} {}), {} unknowns; {} {}, {}", fc.mesh_file.filename().string(),
-             mesh.node_count(), mesh.element_count(), mesh.dimension == 2 ? "triangles" : "tetrahedra",
-             solver.unknown_count(), fc.settings.stabilization == fem::Stabilization::asgs ? "ASGS" : "OSS",
-             fc.settings.steady ? "steady" : fmt::format("{} steps of {} s", fc.step_count, fc.time_step),
-             solver.linear_solver_description());
+  core::info(
+      "riley: fluid on {} ({} nodes, {} {}), {} unknowns; {} {}, {}",
+      fc.mesh_file.filename().string(), mesh.node_count(), mesh.element_count(),
+      mesh.dimension == 2 ? "triangles" : "tetrahedra", solver.unknown_count(),
+      fc.settings.stabilization == fem::Stabilization::asgs ? "ASGS" : "OSS",
+      fc.settings.steady ? "steady" : fmt::format("{} steps of {} s", fc.step_count, fc.time_step),
+      solver.linear_solver_description());
 
   prepare_output(c, context);
   FluidOutputs outputs(context.output_directory, fc, std::move(probes));
@@ -163,10 +167,10 @@ int run_fluid_case(io::CaseFile& c, const RunContext& context) {
   // The solver keeps its last converged state when a step fails: that state is written out.
   auto fail = [&](const core::SolverError& e, long step, double failed_time) {
     outputs.write_last_good(solver);
-    throw core::SolverError(fmt::format("step {} (t = {} s): {}; the last converged state (t = {} s) "
-                                        "is in {}/last_good.vtu",
-                                        step, failed_time, e.what(), solver.time(),
-                                        context.output_directory.string()));
+    throw core::SolverError(
+        fmt::format("step {} (t = {} s): {}; the last converged state (t = {} s) "
+                    "is in {}/last_good.vtu",
+                    step, failed_time, e.what(), solver.time(), context.output_directory.string()));
   };
 
   if (fc.settings.steady) {

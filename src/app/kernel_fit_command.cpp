@@ -32,7 +32,8 @@ history::KernelFitSettings fit_settings(const KernelFitOptions& o) {
       throw InputError("--t-fixed", "cost i2th needs the fixed times, e.g. --t-fixed 0.1,1,10,100");
     }
     for (const double t : o.fixed_times) {
-      if (!(t > 0.0)) throw InputError("--t-fixed", fmt::format("every t̃_i must be > 0, got {}", t));
+      if (!(t > 0.0))
+        throw InputError("--t-fixed", fmt::format("every t̃_i must be > 0, got {}", t));
     }
     if (o.exponentials != 0 && o.exponentials != static_cast<int>(o.fixed_times.size())) {
       throw InputError("--exponentials", fmt::format("{} exponentials but {} values in --t-fixed",
@@ -59,10 +60,14 @@ history::KernelFitSettings fit_settings(const KernelFitOptions& o) {
 
 std::string cost_label(history::KernelFitCost cost) {
   switch (cost) {
-    case history::KernelFitCost::i1: return "I_1 (Eq. 3.41)";
-    case history::KernelFitCost::i2: return "I_2 (Eq. 3.44)";
-    case history::KernelFitCost::i2t: return "I_2t (Eq. 3.45)";
-    case history::KernelFitCost::i2th: return "I_2tH (Eq. 3.46)";
+    case history::KernelFitCost::i1:
+      return "I_1 (Eq. 3.41)";
+    case history::KernelFitCost::i2:
+      return "I_2 (Eq. 3.44)";
+    case history::KernelFitCost::i2t:
+      return "I_2t (Eq. 3.45)";
+    case history::KernelFitCost::i2th:
+      return "I_2tH (Eq. 3.46)";
   }
   return "";
 }
@@ -77,20 +82,22 @@ history::KernelTableFileInfo file_info(const history::KernelFitSettings& s) {
 }
 
 void print_fit(const history::KernelFit& fit, const history::KernelFitSettings& s, double seconds) {
-  std::string out = fmt::format("riley kernel-fit: cost {}, m = {}, 0 <= a_i <= {}", 
-                                history::kernel_fit_cost_name(fit.cost), fit.table.size(),
-                                s.max_weight);
+  std::string out =
+      fmt::format("riley kernel-fit: cost {}, m = {}, 0 <= a_i <= {}",
+                  history::kernel_fit_cost_name(fit.cost), fit.table.size(), s.max_weight);
   if (fit.cost != history::KernelFitCost::i2th) {
     out += fmt::format(", {} restarts per m, seed {}", s.restarts, s.seed);
   }
   out += "\n   i                    a_i                  t~_i\n";
   for (std::size_t i = 0; i < fit.table.size(); ++i) {
-    out += fmt::format("  {:2d}  {:21.17f}  {:21.17g}\n", i + 1, fit.table.a[i], fit.table.t_normalized[i]);
+    out += fmt::format("  {:2d}  {:21.17f}  {:21.17g}\n", i + 1, fit.table.a[i],
+                       fit.table.t_normalized[i]);
   }
   out += fmt::format("minimized cost {}: {:.10e}\n", cost_label(fit.cost), fit.cost_value);
   out += fmt::format("I_1 bound (Eq. 3.41): {:.10e}\n", fit.bound_i1);
   out += fmt::format("I_2t (Eq. 3.45): {:.10e}\n", fit.cost_i2t);
-  out += fmt::format("local searches for this m: {}; total time {:.1f} s\n", fit.local_searches, seconds);
+  out += fmt::format("local searches for this m: {}; total time {:.1f} s\n", fit.local_searches,
+                     seconds);
   std::fputs(out.c_str(), stdout);
 }
 
@@ -106,14 +113,16 @@ int run_kernel_fit_command(const KernelFitOptions& options) {
   const std::vector<history::KernelFit> fits =
       history::fit_kernel_sequence(settings, [&](const history::KernelFit& fit) {
         if (!options.quiet) {
-          std::fprintf(stderr, "kernel-fit %s m = %2zu: cost %.6e, I_1 %.6e (%d local searches, %.1f s)\n",
-                       std::string(history::kernel_fit_cost_name(fit.cost)).c_str(), fit.table.size(),
-                       fit.cost_value, fit.bound_i1, fit.local_searches, fit.seconds);
+          std::fprintf(
+              stderr, "kernel-fit %s m = %2zu: cost %.6e, I_1 %.6e (%d local searches, %.1f s)\n",
+              std::string(history::kernel_fit_cost_name(fit.cost)).c_str(), fit.table.size(),
+              fit.cost_value, fit.bound_i1, fit.local_searches, fit.seconds);
         }
         if (!options.table_directory.empty()) {
           const std::filesystem::path path =
               std::filesystem::path(options.table_directory) /
-              fmt::format("{}_m{:02d}.toml", history::kernel_fit_cost_name(fit.cost), fit.table.size());
+              fmt::format("{}_m{:02d}.toml", history::kernel_fit_cost_name(fit.cost),
+                          fit.table.size());
           io::write_text_atomically(path, history::kernel_table_toml(fit, info));
         }
       });
@@ -133,18 +142,21 @@ CLI::App* add_kernel_fit_command(CLI::App& cli, KernelFitOptions& options) {
       "(Casas 2019, Sec. 3.3.2, problem 3.42)");
   command->add_option("--exponentials,-m", options.exponentials,
                       "Number of exponentials m (default 10; for i2th the number of --t-fixed)");
-  command->add_option("--cost", options.cost,
-                      "Cost: i1 (Eq. 3.41), i2 (3.44), i2t (3.45) or i2th (3.46, fixed t~_i)")
+  command
+      ->add_option("--cost", options.cost,
+                   "Cost: i1 (Eq. 3.41), i2 (3.44), i2t (3.45) or i2th (3.46, fixed t~_i)")
       ->check(CLI::IsMember({"i1", "i2", "i2t", "i2th"}))
       ->capture_default_str();
-  command->add_option("--t-fixed", options.fixed_times,
-                      "Fixed t~_i for --cost i2th, comma separated (e.g. 0.1,1,10,100)")
+  command
+      ->add_option("--t-fixed", options.fixed_times,
+                   "Fixed t~_i for --cost i2th, comma separated (e.g. 0.1,1,10,100)")
       ->delimiter(',');
   command->add_option("--restarts", options.restarts, "Random starts per m besides the seeded ones")
       ->capture_default_str();
   command->add_option("--seed", options.seed, "Seed of the random starts")->capture_default_str();
-  command->add_option("--max-weight", options.max_weight,
-                      "Upper bound of the weights a_i (Eq. 3.42: 1)")
+  command
+      ->add_option("--max-weight", options.max_weight,
+                   "Upper bound of the weights a_i (Eq. 3.42: 1)")
       ->capture_default_str();
   command->add_option("--output,-o", options.output,
                       "Write the table (arrays a, t, number bound_i1) to this TOML file");
@@ -158,6 +170,8 @@ CLI::App* add_kernel_fit_subcommand(CLI::App& cli) {
   return add_kernel_fit_command(cli, subcommand_options);
 }
 
-int run_kernel_fit_subcommand() { return run_kernel_fit_command(subcommand_options); }
+int run_kernel_fit_subcommand() {
+  return run_kernel_fit_command(subcommand_options);
+}
 
 }  // namespace riley::app

@@ -15,14 +15,14 @@
 namespace riley::app {
 
 struct KernelFitOptions {
-  int exponentials = 0;               // M (0: for i2th, the number of --t-fixed values; else 10)
-  std::string cost = "i2t";           // i1, i2, i2t, i2th
-  std::vector<double> fixed_times;    // --t-fixed, for i2th
-  int restarts = 24;                  // random starts per m
+  int exponentials = 0;             // M (0: for i2th, the number of --t-fixed values; else 10)
+  std::string cost = "i2t";         // i1, i2, i2t, i2th
+  std::vector<double> fixed_times;  // --t-fixed, for i2th
+  int restarts = 24;                // random starts per m
   std::uint64_t seed = 1;
-  double max_weight = 1.0;            // 0 ≤ a_i ≤ max_weight (Eq. 3.42: 1)
-  std::string output;                 // FILE.toml (optional)
-  std::string table_directory;        // DIR (optional)
+  double max_weight = 1.0;      // 0 ≤ a_i ≤ max_weight (Eq. 3.42: 1)
+  std::string output;           // FILE.toml (optional)
+  std::string table_directory;  // DIR (optional)
   bool quiet = false;
 };
 

@@ -9,9 +9,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "app/named_choice.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "app/named_choice.hpp"
 #include "history/kernel_fit/kernel_table_file.hpp"
 #include "history/kernel_table.hpp"
 #include "history/window_weights.hpp"
@@ -29,9 +29,10 @@ particles::ForceModel read_forces(io::CaseFile& c) {
   f.added_mass = c.flag("forces.added_mass", true);
   f.shear_lift =
       read_choice(c, "forces.lift", particles::ShearLiftLaw::none, particles::shear_lift_law_names);
-  f.spin_lift =
-      read_choice(c, "forces.spin_lift", particles::SpinLiftLaw::none, particles::spin_lift_law_names);
-  f.torque = read_choice(c, "forces.torque", particles::TorqueLaw::none, particles::torque_law_names);
+  f.spin_lift = read_choice(c, "forces.spin_lift", particles::SpinLiftLaw::none,
+                            particles::spin_lift_law_names);
+  f.torque =
+      read_choice(c, "forces.torque", particles::TorqueLaw::none, particles::torque_law_names);
   f.faxen = c.flag("forces.faxen", false);
   f.sphericity = c.number("particles.sphericity", 1.0, NumberRule::between(0.01, 1.0));
   if (f.spin_lift != particles::SpinLiftLaw::none && f.torque == particles::TorqueLaw::none) {
@@ -47,7 +48,8 @@ history::Settings read_history(io::CaseFile& c, double time_step) {
   constexpr std::array<std::string_view, 4> kMethods{"none", "full", "window", "window_tail"};
   h.method = read_choice(c, "forces.history.method", history::Method::window_tail, kMethods);
   h.order = static_cast<int>(c.integer("forces.history.order", 2, 1, 3));
-  h.quadrature_substeps = static_cast<int>(c.integer("forces.history.quadrature_substeps", 1, 1, 100000));
+  h.quadrature_substeps =
+      static_cast<int>(c.integer("forces.history.quadrature_substeps", 1, 1, 100000));
   const double quadrature_step = h.quadrature_substeps * time_step;
   h.window = c.number("forces.history.window", 10 * quadrature_step, NumberRule::positive(), "s");
   // Stencils next to the newest point (history/window_weights.hpp): the thesis's (App. B) give a
@@ -133,24 +135,26 @@ void check_semi_implicit_mass(io::CaseFile& c, const particles::MreModel& model,
   const history::Settings& h = model.history;
   if (h.method == history::Method::none) return;
   const double volume = 4.0 / 3.0 * std::numbers::pi * std::pow(release.radius, 3);
-  const double mass = (release.density + (model.forces.added_mass ? 0.5 : 0.0) *
-                                             model.fluid.density) * volume;
+  const double mass =
+      (release.density + (model.forces.added_mass ? 0.5 : 0.0) * model.fluid.density) * volume;
   const double cb = particles::history_coefficient(release.radius, model.fluid);
   const double step = h.quadrature_substeps * time_step;
   const int intervals = std::max(h.order, 2 * h.order);
   double lowest = mass;
   for (int k = 1; k <= h.quadrature_substeps; ++k) {
     const double phi = static_cast<double>(k) / h.quadrature_substeps;
-    const double w0 = history::window_weights(h.order, intervals, phi, h.stencil)[0] * std::sqrt(step);
+    const double w0 =
+        history::window_weights(h.order, intervals, phi, h.stencil)[0] * std::sqrt(step);
     lowest = std::min(lowest, mass + cb * w0);
   }
   if (lowest < 0.1 * mass) {
-    c.fail("forces.history.stencil",
-           fmt::format("with quadrature_substeps = {} the newest quadrature weight is negative and "
-                       "the semi-implicit mass m_p + m_f/2 + C_B w_0 drops to {:.3g} of m_p + m_f/2 "
-                       "for the particles of {} (thesis Eq. 3.56): unstable. Use stencil = "
-                       "\"positive_newest\" (or \"auto\"), or fewer substeps",
-                       h.quadrature_substeps, lowest / mass, key));
+    c.fail(
+        "forces.history.stencil",
+        fmt::format("with quadrature_substeps = {} the newest quadrature weight is negative and "
+                    "the semi-implicit mass m_p + m_f/2 + C_B w_0 drops to {:.3g} of m_p + m_f/2 "
+                    "for the particles of {} (thesis Eq. 3.56): unstable. Use stencil = "
+                    "\"positive_newest\" (or \"auto\"), or fewer substeps",
+                    h.quadrature_substeps, lowest / mass, key));
   }
 }
 
@@ -161,8 +165,9 @@ std::vector<particles::Release> read_releases(io::CaseFile& c, const particles::
   const double default_density = c.number("particles.density", NumberRule::positive(), "kg/m^3");
   const std::size_t count = c.table_count("particles.release");
   if (count == 0) {
-    c.fail("particles.release", "no particles: add at least one [[particles.release]] with "
-                                "`positions = [[x, y, z], ...]` or a `lattice`");
+    c.fail("particles.release",
+           "no particles: add at least one [[particles.release]] with "
+           "`positions = [[x, y, z], ...]` or a `lattice`");
   }
   const flows::Periodicity periodic = flow.periodicity();
   std::vector<particles::Release> releases;
@@ -182,7 +187,8 @@ std::vector<particles::Release> read_releases(io::CaseFile& c, const particles::
     release.time = c.number(key + ".time", start, NumberRule::any(), "s");
     if (release.time < start || release.time >= end) {
       c.fail(key + ".time", fmt::format("the release time must be in [time.start, time.end) = "
-                                        "[{}, {})", start, end));
+                                        "[{}, {})",
+                                        start, end));
     }
     const std::string velocity_key = key + ".velocity";
     if (c.kind(velocity_key) == io::ValueKind::array) {
@@ -225,9 +231,10 @@ std::vector<particles::Release> read_releases(io::CaseFile& c, const particles::
                          time_step, tau_p, key, release.radius, release.density, 0.2 * tau_p));
     }
     if (time_step > 0.2 * tau_p) {
-      core::warn("time.step = {} s is more than 0.2 τ_p = {:.3g} s for {}: expect a visible "
-                 "time-discretization error (and instability with nonlinear drag)",
-                 time_step, 0.2 * tau_p, key);
+      core::warn(
+          "time.step = {} s is more than 0.2 τ_p = {:.3g} s for {}: expect a visible "
+          "time-discretization error (and instability with nonlinear drag)",
+          time_step, 0.2 * tau_p, key);
     }
     check_semi_implicit_mass(c, model, release, time_step, key);
     releases.push_back(std::move(release));

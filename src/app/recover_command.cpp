@@ -24,9 +24,11 @@ io::UnstructuredGrid grid_of(const mesh::Mesh& m) {
   grid.connectivity.assign(m.elements.begin(), m.elements.end());
   const int per_element = m.nodes_per_element();
   grid.offsets.resize(static_cast<std::size_t>(m.element_count()));
-  for (mesh::Index e = 0; e < m.element_count(); ++e) grid.offsets[e] = static_cast<std::int64_t>(per_element) * (e + 1);
+  for (mesh::Index e = 0; e < m.element_count(); ++e)
+    grid.offsets[e] = static_cast<std::int64_t>(per_element) * (e + 1);
   grid.types.assign(static_cast<std::size_t>(m.element_count()),
-                    static_cast<std::uint8_t>(m.dimension == 3 ? io::CellType::tetrahedron : io::CellType::triangle));
+                    static_cast<std::uint8_t>(m.dimension == 3 ? io::CellType::tetrahedron
+                                                               : io::CellType::triangle));
   return grid;
 }
 
@@ -36,25 +38,30 @@ int run_recover_command(const RecoverOptions& options) {
   // Check every option before reading the mesh.
   const recovery::TestField field = recovery::parse_test_field(options.field, "--field");
   const recovery::Method method = recovery::parse_method(options.method, "--method");
-  if (options.output.empty()) throw core::InputError("--output", "an output file OUT.vtu is required");
+  if (options.output.empty())
+    throw core::InputError("--output", "an output file OUT.vtu is required");
   if (std::filesystem::path(options.output).extension() != ".vtu") {
-    throw core::InputError("--output", "the output must be a .vtu file, got \"" + options.output + "\"");
+    throw core::InputError("--output",
+                           "the output must be a .vtu file, got \"" + options.output + "\"");
   }
   if (options.threads > 0) omp_set_num_threads(options.threads);
   if (options.quiet) core::set_verbosity(core::Verbosity::quiet);
 
   const mesh::Mesh m = mesh::read_gmsh(options.mesh_file);
   if (m.dimension != 3) {
-    throw core::InputError(options.mesh_file, "riley recover needs a 3D mesh of tetrahedra (the test fields are 3D)");
+    throw core::InputError(options.mesh_file,
+                           "riley recover needs a 3D mesh of tetrahedra (the test fields are 3D)");
   }
-  core::info("mesh {}:\n{}", options.mesh_file, mesh::format_quality_report(mesh::quality_report(m), m.dimension));
+  core::info("mesh {}:\n{}", options.mesh_file,
+             mesh::format_quality_report(mesh::quality_report(m), m.dimension));
 
   const recovery::NodalTestField exact = recovery::evaluate_at_nodes(field, m.coordinates);
   core::WallTimer timer;
   const auto recovery = recovery::make_recovery(method, m);
   const double setup = timer.seconds();
   timer.restart();
-  const recovery::VelocityDerivatives d = recovery::recover_velocity_derivatives(*recovery, exact.velocity, true);
+  const recovery::VelocityDerivatives d =
+      recovery::recover_velocity_derivatives(*recovery, exact.velocity, true);
   const double pass = timer.seconds();
 
   const std::vector<double> volumes = mesh::nodal_volumes(m);
@@ -64,7 +71,8 @@ int run_recover_command(const RecoverOptions& options) {
   const recovery::RecoveryReport report = recovery->report();
   core::info("{}", report.summary());
   if (report.fallback_nodes > 0) {
-    core::warn("ppr fell back to the standard method at {} of {} nodes", report.fallback_nodes, report.nodes);
+    core::warn("ppr fell back to the standard method at {} of {} nodes", report.fallback_nodes,
+               report.nodes);
   }
   core::info("setup {:.3f} s, recovery pass (gradient + Laplacian) {:.3f} s", setup, pass);
   core::info("field \"{}\", errors (thesis Eq. 4.92-4.94):  E2  E_max", recovery::to_string(field));

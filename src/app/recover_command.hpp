@@ -11,7 +11,7 @@
 namespace riley::app {
 
 struct RecoverOptions {
-  std::string mesh_file;       // gmsh MSH 4.1, tetrahedra
+  std::string mesh_file;        // gmsh MSH 4.1, tetrahedra
   std::string field = "sines";  // "sines" or "ethier"
   std::string method = "ppr";   // "standard", "l2", "ppr", "ffc"
   std::string output;           // the .vtu file to write

@@ -22,9 +22,12 @@ std::string_view to_string(InjectionPattern pattern) {
 
 std::string_view to_string(SizeDistribution distribution) {
   switch (distribution) {
-    case SizeDistribution::constant: return "constant";
-    case SizeDistribution::uniform: return "uniform";
-    case SizeDistribution::lognormal: return "lognormal";
+    case SizeDistribution::constant:
+      return "constant";
+    case SizeDistribution::uniform:
+      return "uniform";
+    case SizeDistribution::lognormal:
+      return "lognormal";
   }
   return "?";
 }
@@ -35,12 +38,12 @@ namespace {
 struct InletGeometry {
   std::vector<std::array<Vec3, 3>> faces;  // 2D meshes: segments, third vertex = second
   std::vector<double> areas;
-  std::vector<Vec3> normals;               // outward
+  std::vector<Vec3> normals;  // outward
   std::vector<std::pair<Vec3, Vec3>> rim;
   Vec3 centroid = Vec3::Zero();
-  Vec3 mean_normal = Vec3::Zero();         // outward, unit
+  Vec3 mean_normal = Vec3::Zero();  // outward, unit
   double area = 0;
-  double extent = 0;                       // largest distance from the centroid
+  double extent = 0;  // largest distance from the centroid
 };
 
 InletGeometry inlet_geometry(const mesh::Mesh& mesh, const mesh::NamedGroup& group) {
@@ -55,8 +58,8 @@ InletGeometry inlet_geometry(const mesh::Mesh& mesh, const mesh::NamedGroup& gro
     g.areas.push_back(mesh.boundary_face_areas[f]);
     g.normals.push_back(mesh.face_normal(f));
     g.area += mesh.boundary_face_areas[f];
-    const Vec3 face_centre = per_face == 3 ? Vec3((x[0] + x[1] + x[2]) / 3.0)
-                                           : Vec3((x[0] + x[1]) / 2.0);
+    const Vec3 face_centre =
+        per_face == 3 ? Vec3((x[0] + x[1] + x[2]) / 3.0) : Vec3((x[0] + x[1]) / 2.0);
     g.centroid += mesh.boundary_face_areas[f] * face_centre;
     g.mean_normal += mesh.boundary_face_areas[f] * mesh.face_normal(f);
     if (per_face == 3) {
@@ -125,10 +128,11 @@ std::vector<Vec3> grid_points(const InletGeometry& g, const InjectionSpec& spec,
     if (face_normal.dot(n) < 1.0 - 1e-8) flatness = std::max(flatness, g.extent);
   }
   if (flatness > 1e-8 * g.extent) {
-    throw core::InputError(spec.where, fmt::format("the grid pattern needs a flat inlet; boundary '{}' "
-                                                   "deviates {:.3g} m from its mean plane (use "
-                                                   "pattern = \"random\")",
-                                                   spec.boundary, flatness));
+    throw core::InputError(spec.where,
+                           fmt::format("the grid pattern needs a flat inlet; boundary '{}' "
+                                       "deviates {:.3g} m from its mean plane (use "
+                                       "pattern = \"random\")",
+                                       spec.boundary, flatness));
   }
   // An orthonormal basis (e1, e2) of the inlet's plane.
   const Vec3 helper = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
@@ -139,20 +143,26 @@ std::vector<Vec3> grid_points(const InletGeometry& g, const InjectionSpec& spec,
   // that each grid point tests only the faces near it (10^6 points on 10^4 faces).
   const int side = 2 * reach + 1;
   const int rows = per_face == 2 ? 1 : side;
-  std::vector<std::vector<std::size_t>> bins(static_cast<std::size_t>(side) * static_cast<std::size_t>(rows));
+  std::vector<std::vector<std::size_t>> bins(static_cast<std::size_t>(side) *
+                                             static_cast<std::size_t>(rows));
   auto cell = [&](double coordinate) {
-    return std::clamp(static_cast<int>(std::floor(coordinate / spec.spacing + 0.5)) + reach, 0, side - 1);
+    return std::clamp(static_cast<int>(std::floor(coordinate / spec.spacing + 0.5)) + reach, 0,
+                      side - 1);
   };
   for (std::size_t f = 0; f < g.faces.size(); ++f) {
     double lo1 = std::numeric_limits<double>::infinity(), hi1 = -lo1, lo2 = lo1, hi2 = -lo1;
     for (const Vec3& v : g.faces[f]) {
       const double c1 = (v - g.centroid).dot(e1), c2 = (v - g.centroid).dot(e2);
-      lo1 = std::min(lo1, c1), hi1 = std::max(hi1, c1), lo2 = std::min(lo2, c2), hi2 = std::max(hi2, c2);
+      lo1 = std::min(lo1, c1), hi1 = std::max(hi1, c1), lo2 = std::min(lo2, c2),
+      hi2 = std::max(hi2, c2);
     }
     const double pad = 1e-9 * g.extent;
-    for (int j = per_face == 2 ? 0 : cell(lo2 - pad); j <= (per_face == 2 ? 0 : cell(hi2 + pad)); ++j) {
+    for (int j = per_face == 2 ? 0 : cell(lo2 - pad); j <= (per_face == 2 ? 0 : cell(hi2 + pad));
+         ++j) {
       for (int i = cell(lo1 - pad); i <= cell(hi1 + pad); ++i) {
-        bins[static_cast<std::size_t>(j) * static_cast<std::size_t>(side) + static_cast<std::size_t>(i)].push_back(f);
+        bins[static_cast<std::size_t>(j) * static_cast<std::size_t>(side) +
+             static_cast<std::size_t>(i)]
+            .push_back(f);
       }
     }
   }
@@ -160,7 +170,8 @@ std::vector<Vec3> grid_points(const InletGeometry& g, const InjectionSpec& spec,
   for (int j = per_face == 2 ? 0 : -reach; j <= (per_face == 2 ? 0 : reach); ++j) {
     for (int i = -reach; i <= reach; ++i) {
       const Vec3 p = g.centroid + (i * spec.spacing) * e1 + (j * spec.spacing) * e2;
-      const auto& near = bins[static_cast<std::size_t>(per_face == 2 ? 0 : j + reach) * static_cast<std::size_t>(side) +
+      const auto& near = bins[static_cast<std::size_t>(per_face == 2 ? 0 : j + reach) *
+                                  static_cast<std::size_t>(side) +
                               static_cast<std::size_t>(i + reach)];
       if (face_containing(g, p, per_face, near) < 0) continue;
       if (distance_to_rim(g, p) < spec.wall_gap) continue;
@@ -195,7 +206,8 @@ std::pair<Vec3, Vec3> random_point(const InletGeometry& g, const InjectionSpec& 
 
 double draw_radius(const SizeSpec& size, std::mt19937_64& random) {
   switch (size.distribution) {
-    case SizeDistribution::constant: return size.radius;
+    case SizeDistribution::constant:
+      return size.radius;
     case SizeDistribution::uniform:
       return std::uniform_real_distribution<double>(size.min_radius, size.max_radius)(random);
     case SizeDistribution::lognormal:
@@ -213,19 +225,23 @@ std::vector<particles::Release> make_injection(const MeshBoundaries& boundaries,
   const int b = boundaries.find(spec.boundary);
   if (b < 0 || boundaries.specs()[static_cast<std::size_t>(b)].role != BoundaryRole::inlet) {
     std::vector<std::string> inlets;
-    for (int i : boundaries.with_role(BoundaryRole::inlet)) inlets.push_back(boundaries.specs()[i].name);
-    throw core::InputError(spec.where, fmt::format("particles are injected through an inlet; '{}' is {} "
-                                                   "(inlets: {})",
-                                                   spec.boundary,
-                                                   b < 0 ? "not a boundary of the mesh"
-                                                         : "a " + std::string(to_string(boundaries.specs()[b].role)),
-                                                   inlets.empty() ? "none" : fmt::format("{}", fmt::join(inlets, ", "))));
+    for (int i : boundaries.with_role(BoundaryRole::inlet))
+      inlets.push_back(boundaries.specs()[i].name);
+    throw core::InputError(
+        spec.where,
+        fmt::format("particles are injected through an inlet; '{}' is {} "
+                    "(inlets: {})",
+                    spec.boundary,
+                    b < 0 ? "not a boundary of the mesh"
+                          : "a " + std::string(to_string(boundaries.specs()[b].role)),
+                    inlets.empty() ? "none" : fmt::format("{}", fmt::join(inlets, ", "))));
   }
   if (spec.pattern == InjectionPattern::grid && !(spec.spacing > 0)) {
     throw core::InputError(spec.where, "the grid pattern needs a positive spacing");
   }
   if (spec.pattern == InjectionPattern::random && !(spec.rate > 0)) {
-    throw core::InputError(spec.where, "the random pattern needs a positive rate (particles per second)");
+    throw core::InputError(spec.where,
+                           "the random pattern needs a positive rate (particles per second)");
   }
   if (!(spec.end_time > spec.start_time)) {
     throw core::InputError(spec.where, "the injection must end after it starts");
@@ -238,9 +254,10 @@ std::vector<particles::Release> make_injection(const MeshBoundaries& boundaries,
   if (spec.pattern == InjectionPattern::grid) {
     grid = grid_points(g, spec, per_face);
     if (grid.empty()) {
-      throw core::InputError(spec.where, fmt::format("no grid point of boundary '{}' at spacing {} m is "
-                                                     "at the wall gap {} m from its rim",
-                                                     spec.boundary, spec.spacing, spec.wall_gap));
+      throw core::InputError(spec.where,
+                             fmt::format("no grid point of boundary '{}' at spacing {} m is "
+                                         "at the wall gap {} m from its rim",
+                                         spec.boundary, spec.spacing, spec.wall_gap));
     }
   }
   std::discrete_distribution<std::size_t> pick_face(g.areas.begin(), g.areas.end());
@@ -280,14 +297,16 @@ std::vector<particles::Release> make_injection(const MeshBoundaries& boundaries,
 }
 
 void check_release_points(const mesh::PointLocator& locator,
-                          const std::vector<particles::Release>& releases, const std::string& where) {
+                          const std::vector<particles::Release>& releases,
+                          const std::string& where) {
   for (const particles::Release& r : releases) {
     for (std::size_t i = 0; i < r.positions.size(); ++i) {
       if (!locator.locate(r.positions[i]).found()) {
         const Vec3& p = r.positions[i];
-        throw core::InputError(where, fmt::format("particle {} released at t = {} s at ({}, {}, {}) "
-                                                  "is outside the mesh",
-                                                  i, r.time, p.x(), p.y(), p.z()));
+        throw core::InputError(where,
+                               fmt::format("particle {} released at t = {} s at ({}, {}, {}) "
+                                           "is outside the mesh",
+                                           i, r.time, p.x(), p.y(), p.z()));
       }
     }
   }

@@ -45,12 +45,12 @@ struct InjectionSpec {
   std::string boundary;  // a boundary of the mesh (its role must be inlet)
   std::string where;     // for messages (the case-file key)
   InjectionPattern pattern = InjectionPattern::grid;
-  double spacing = 0;    // grid: distance between neighbouring points (m)
-  double rate = 0;       // random: particles per second (1/s)
-  double wall_gap = 0;   // least distance of a point from the inlet's rim (m)
+  double spacing = 0;   // grid: distance between neighbouring points (m)
+  double rate = 0;      // random: particles per second (1/s)
+  double wall_gap = 0;  // least distance of a point from the inlet's rim (m)
   double start_time = 0;
-  double end_time = 0;   // no injection at or after this time (s)
-  double interval = 0;   // Δt_inj between injections (s); one injection if ≥ end − start
+  double end_time = 0;  // no injection at or after this time (s)
+  double interval = 0;  // Δt_inj between injections (s); one injection if ≥ end − start
   SizeSpec size;
   double density = 1000;  // ρ_p (kg/m³)
   bool velocity_of_fluid = true;
@@ -65,6 +65,7 @@ std::vector<particles::Release> make_injection(const MeshBoundaries& boundaries,
 
 // Throws core::InputError (at `where`) naming the first release point that is outside the mesh.
 void check_release_points(const mesh::PointLocator& locator,
-                          const std::vector<particles::Release>& releases, const std::string& where);
+                          const std::vector<particles::Release>& releases,
+                          const std::string& where);
 
 }  // namespace riley::coupling

@@ -15,9 +15,12 @@ using mesh::Index;
 
 std::string_view to_string(BoundaryRole role) {
   switch (role) {
-    case BoundaryRole::inlet: return "inlet";
-    case BoundaryRole::outlet: return "outlet";
-    case BoundaryRole::wall: return "wall";
+    case BoundaryRole::inlet:
+      return "inlet";
+    case BoundaryRole::outlet:
+      return "outlet";
+    case BoundaryRole::wall:
+      return "wall";
   }
   return "?";
 }
@@ -36,8 +39,9 @@ MeshBoundaries::MeshBoundaries(const mesh::Mesh& mesh, std::vector<BoundarySpec>
     const std::string where = spec.where.empty() ? spec.name : spec.where;
     const mesh::NamedGroup* group = mesh.find_boundary(spec.name);
     if (group == nullptr) {
-      throw core::InputError(where, fmt::format("the mesh has no boundary named '{}' (its boundaries: {})",
-                                                spec.name, fmt::join(known, ", ")));
+      throw core::InputError(
+          where, fmt::format("the mesh has no boundary named '{}' (its boundaries: {})", spec.name,
+                             fmt::join(known, ", ")));
     }
     for (std::size_t other = 0; other < b; ++other) {
       if (specs_[other].name == spec.name) {
@@ -55,11 +59,11 @@ MeshBoundaries::MeshBoundaries(const mesh::Mesh& mesh, std::vector<BoundarySpec>
   }
   if (!missing.empty()) {
     const std::string where = specs_.empty() ? std::string() : specs_.front().where;
-    throw core::InputError(where, fmt::format("the mesh boundar{} {} ha{} no particle role: give each "
-                                              "boundary of the mesh a role (inlet, outlet or wall)",
-                                              missing.size() == 1 ? "y" : "ies",
-                                              fmt::join(missing, ", "),
-                                              missing.size() == 1 ? "s" : "ve"));
+    throw core::InputError(where,
+                           fmt::format("the mesh boundar{} {} ha{} no particle role: give each "
+                                       "boundary of the mesh a role (inlet, outlet or wall)",
+                                       missing.size() == 1 ? "y" : "ies", fmt::join(missing, ", "),
+                                       missing.size() == 1 ? "s" : "ve"));
   }
   // Exterior faces are sorted by (element, local face): a CSR by element.
   first_face_of_element_.assign(static_cast<std::size_t>(mesh.element_count()) + 1, 0);
@@ -95,7 +99,8 @@ Index MeshBoundaries::exterior_face(Index e, int local) const {
   return -1;
 }
 
-BoundaryCrossing MeshBoundaries::find_crossing(Index start, const Vec3& from, const Vec3& to) const {
+BoundaryCrossing MeshBoundaries::find_crossing(Index start, const Vec3& from,
+                                               const Vec3& to) const {
   const int per_element = mesh_.nodes_per_element();
   // Barycentric coordinates are affine along the segment: λ_k(s) = λ_k(from) + s (λ_k(to) −
   // λ_k(from)). In each element the segment leaves at the smallest s where a decreasing λ_k
@@ -137,7 +142,8 @@ BoundaryCrossing MeshBoundaries::find_crossing(Index start, const Vec3& from, co
       result.point = to;
       return result;
     }
-    const Index next = mesh_.element_neighbours[static_cast<std::size_t>(e) * per_element + exit_face];
+    const Index next =
+        mesh_.element_neighbours[static_cast<std::size_t>(e) * per_element + exit_face];
     if (next < 0) {
       result.kind = BoundaryCrossing::Kind::crossed;
       result.element = e;

@@ -27,10 +27,10 @@ std::string_view to_string(BoundaryRole role);
 std::string_view to_string(WallInteraction interaction);
 
 struct BoundarySpec {
-  std::string name;     // the mesh's physical group of faces
+  std::string name;  // the mesh's physical group of faces
   BoundaryRole role = BoundaryRole::wall;
   WallInteraction interaction = WallInteraction::contact;  // walls only
-  std::string where;    // for messages (the case-file key); empty: the name
+  std::string where;  // for messages (the case-file key); empty: the name
 };
 
 // Where a straight path from a point inside the mesh to a point outside it leaves the mesh.
@@ -41,8 +41,8 @@ struct BoundaryCrossing {
     unresolved  // no crossing found (walk limit): report the particle as lost
   };
   Kind kind = Kind::unresolved;
-  int boundary = -1;       // index into MeshBoundaries::specs(); -1: a face of no named boundary
-  mesh::Index face = -1;   // exterior face index
+  int boundary = -1;      // index into MeshBoundaries::specs(); -1: a face of no named boundary
+  mesh::Index face = -1;  // exterior face index
   mesh::Index element = -1;
   Vec3 point = Vec3::Zero();
 };
@@ -62,7 +62,9 @@ class MeshBoundaries {
   std::vector<int> with_role(BoundaryRole role) const;
 
   // Boundary of an exterior face (-1: in no named boundary).
-  int boundary_of_face(mesh::Index face) const { return face_boundary_[static_cast<std::size_t>(face)]; }
+  int boundary_of_face(mesh::Index face) const {
+    return face_boundary_[static_cast<std::size_t>(face)];
+  }
   // Exterior face of local face `local` of element `e`, or -1 for an interior face.
   mesh::Index exterior_face(mesh::Index e, int local) const;
 
@@ -74,7 +76,7 @@ class MeshBoundaries {
  private:
   const mesh::Mesh& mesh_;
   std::vector<BoundarySpec> specs_;
-  std::vector<int> face_boundary_;         // per exterior face
+  std::vector<int> face_boundary_;                  // per exterior face
   std::vector<mesh::Index> first_face_of_element_;  // CSR into the (element, local)-sorted faces
 };
 

@@ -82,7 +82,8 @@ void MeshFlow::set_interval(const NodalFlowState& earlier, const NodalFlowState&
     throw std::invalid_argument("MeshFlow::set_interval: the later state must be later");
   }
   if (earlier.has_laplacian() != later.has_laplacian()) {
-    throw std::invalid_argument("MeshFlow::set_interval: both states need the Laplacian, or neither");
+    throw std::invalid_argument(
+        "MeshFlow::set_interval: both states need the Laplacian, or neither");
   }
   stride_ = earlier.has_laplacian() ? kStrideWithLaplacian : kStride;
   fields_a_ = pack(earlier);
@@ -97,9 +98,11 @@ void MeshFlow::set_interval(const NodalFlowState& earlier, const NodalFlowState&
 void MeshFlow::advance(const NodalFlowState& later) {
   if (!has_state_) throw std::logic_error("MeshFlow::advance: no earlier state");
   const double from = steady_ ? time_a_ : time_b_;
-  if (!(later.time > from)) throw std::invalid_argument("MeshFlow::advance: the new state must be later");
+  if (!(later.time > from))
+    throw std::invalid_argument("MeshFlow::advance: the new state must be later");
   if (later.has_laplacian() != has_laplacian()) {
-    throw std::invalid_argument("MeshFlow::advance: the Laplacian must be given for every state, or never");
+    throw std::invalid_argument(
+        "MeshFlow::advance: the Laplacian must be given for every state, or never");
   }
   if (!steady_) fields_a_.swap(fields_b_);
   fields_b_ = pack(later);
@@ -132,7 +135,9 @@ void MeshFlow::update_scales() {
   if (scales_.time <= 0 && scales_.velocity > 0) scales_.time = scales_.length / scales_.velocity;
 }
 
-flows::FlowScales MeshFlow::scales() const { return scales_; }
+flows::FlowScales MeshFlow::scales() const {
+  return scales_;
+}
 
 MeshFlow::TimeWeights MeshFlow::time_weights(double t) const {
   if (steady_) return {1.0, 0.0, 0.0};
@@ -147,7 +152,7 @@ void MeshFlow::interpolate(Index e, const std::array<double, 4>& lambda, const T
   const auto element_nodes = mesh_.element_nodes(e);
   const std::size_t stride = static_cast<std::size_t>(stride_);
   const bool laplacian = needs.laplacian && stride_ == kStrideWithLaplacian;
-  double value[18] = {};  // the fields at time t (stride_ entries used)
+  double value[18] = {};   // the fields at time t (stride_ entries used)
   double change[18] = {};  // their time derivatives
   for (int k = 0; k < nodes_per_element; ++k) {
     const std::size_t node = static_cast<std::size_t>(element_nodes[k]);
@@ -173,7 +178,8 @@ void MeshFlow::interpolate(Index e, const std::array<double, 4>& lambda, const T
   }
   if (needs.laplacian) {
     if (!laplacian) {
-      throw std::logic_error("MeshFlow: the Faxén terms need the Laplacian of the flow (none given)");
+      throw std::logic_error(
+          "MeshFlow: the Faxén terms need the Laplacian of the flow (none given)");
     }
     // ∇(Δu) of the P1 interpolant of the nodal Laplacian (element constant), at time t.
     double lap_gradient[9] = {};
@@ -190,7 +196,8 @@ void MeshFlow::interpolate(Index e, const std::array<double, 4>& lambda, const T
     for (int c = 0; c < 3; ++c) {
       out.lap[c][lane] = value[15 + c];
       out.dlap_dt[c][lane] = change[15 + c] + lap_gradient[3 * c] * value[0] +
-                             lap_gradient[3 * c + 1] * value[1] + lap_gradient[3 * c + 2] * value[2];
+                             lap_gradient[3 * c + 1] * value[1] +
+                             lap_gradient[3 * c + 2] * value[2];
     }
   }
 }

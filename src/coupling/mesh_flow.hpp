@@ -59,8 +59,8 @@ class MeshFlow final : public flows::FlowField {
 
   std::string name() const override { return "mesh"; }
   flows::FlowSample sample(const Vec3& x, double t) const override;
-  void sample_block(std::size_t count, const double* x, const double* y, const double* z,
-                    double t, const flows::FlowNeeds& needs, flows::FlowBlock& out) const override;
+  void sample_block(std::size_t count, const double* x, const double* y, const double* z, double t,
+                    const flows::FlowNeeds& needs, flows::FlowBlock& out) const override;
   void sample_block_hosted(std::size_t count, const double* x, const double* y, const double* z,
                            double t, const flows::FlowNeeds& needs, flows::FlowBlock& out,
                            const flows::PointHosts& hosts) const override;
@@ -70,8 +70,8 @@ class MeshFlow final : public flows::FlowField {
   std::size_t memory_bytes() const;
 
  private:
-  static constexpr int kStride = 15;                  // u(3) ∇u(9) Du/Dt(3) per node
-  static constexpr int kStrideWithLaplacian = 18;     // + Δu(3)
+  static constexpr int kStride = 15;               // u(3) ∇u(9) Du/Dt(3) per node
+  static constexpr int kStrideWithLaplacian = 18;  // + Δu(3)
   struct TimeWeights {
     double earlier, later, rate;  // value = earlier·A + later·B; ∂/∂t = rate·(B − A)
   };

@@ -8,7 +8,8 @@
 
 namespace riley::coupling {
 
-std::shared_ptr<dem::TriangleSurface> boundary_surface(const mesh::Mesh& mesh, std::string_view boundary) {
+std::shared_ptr<dem::TriangleSurface> boundary_surface(const mesh::Mesh& mesh,
+                                                       std::string_view boundary) {
   if (mesh.dimension != 3) {
     throw core::InputError(std::string(boundary), "DEM walls from mesh boundaries need a 3D mesh");
   }
@@ -24,7 +25,8 @@ std::shared_ptr<dem::TriangleSurface> boundary_surface(const mesh::Mesh& mesh, s
     std::array<int, 3> t{};
     const auto nodes = mesh.face_nodes(f);
     for (int k = 0; k < 3; ++k) {
-      const auto [it, added] = vertex_of_node.try_emplace(nodes[k], static_cast<int>(vertices.size()));
+      const auto [it, added] =
+          vertex_of_node.try_emplace(nodes[k], static_cast<int>(vertices.size()));
       if (added) vertices.push_back(mesh.node(nodes[k]));
       t[k] = it->second;
     }
@@ -40,7 +42,8 @@ std::vector<int> add_contact_walls(const MeshBoundaries& boundaries, dem::Contac
   for (std::size_t b = 0; b < boundaries.size(); ++b) {
     const BoundarySpec& spec = boundaries.specs()[b];
     if (spec.role != BoundaryRole::wall || spec.interaction != WallInteraction::contact) continue;
-    dem::Wall wall = dem::Wall::triangles(boundary_surface(boundaries.mesh(), spec.name), wall_material);
+    dem::Wall wall =
+        dem::Wall::triangles(boundary_surface(boundaries.mesh(), spec.name), wall_material);
     wall.name = spec.name;
     wall_of_boundary[b] = contacts.add_wall(std::move(wall));
   }

@@ -14,7 +14,8 @@ namespace riley::coupling {
 
 // The exterior triangles of a named boundary of a 3D mesh, as a DEM surface (nodes renumbered).
 // Throws core::InputError for a 2D mesh or an unknown boundary.
-std::shared_ptr<dem::TriangleSurface> boundary_surface(const mesh::Mesh& mesh, std::string_view boundary);
+std::shared_ptr<dem::TriangleSurface> boundary_surface(const mesh::Mesh& mesh,
+                                                       std::string_view boundary);
 
 // Adds every contact wall of `boundaries` to `contacts` (material `wall_material`); returns the
 // wall index in the contact model of each boundary (-1: not a contact wall).

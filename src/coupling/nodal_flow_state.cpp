@@ -18,7 +18,8 @@ NodalFlowState recover_flow_state(recovery::Recovery& recovery, std::span<const 
   std::optional<recovery::PreviousVelocity> previous;
   if (earlier) {
     if (earlier->velocity.size() != velocity.size()) {
-      throw std::invalid_argument("recover_flow_state: earlier and current velocities differ in size");
+      throw std::invalid_argument(
+          "recover_flow_state: earlier and current velocities differ in size");
     }
     previous = recovery::PreviousVelocity{earlier->velocity, earlier->time_step};
   }

@@ -16,9 +16,9 @@
 namespace riley::coupling {
 
 struct NodalFlowState {
-  double time = 0;                          // s
-  std::vector<double> velocity;             // u, 3 per node (m/s)
-  std::vector<double> gradient;             // ∇u, 9 per node: G(i, j) = ∂u_i/∂x_j at 3 i + j (1/s)
+  double time = 0;               // s
+  std::vector<double> velocity;  // u, 3 per node (m/s)
+  std::vector<double> gradient;  // ∇u, 9 per node: G(i, j) = ∂u_i/∂x_j at 3 i + j (1/s)
   std::vector<double> material_derivative;  // Du/Dt, 3 per node (m/s²)
   std::vector<double> laplacian;            // Δu, 3 per node (1/(m s)); empty: not available
 

@@ -79,14 +79,15 @@ void ParticleFates::resolve(particles::MreIntegrator& integrator, double time) {
         core::warn("particle {} lost at t = {} s: outside the mesh at ({}, {}, {}) {}", record.id,
                    time, position.x(), position.y(), position.z(),
                    host < 0 ? "without a known host element"
-                            : crossing.kind == BoundaryCrossing::Kind::crossed
-                                  ? "through a boundary face of no named boundary"
-                                  : "and no boundary crossing was found");
+                   : crossing.kind == BoundaryCrossing::Kind::crossed
+                       ? "through a boundary face of no named boundary"
+                       : "and no boundary crossing was found");
       }
     }
     particle_boundary_[p] = static_cast<std::int16_t>(record.boundary);
     Vec3 kept = record.position;
-    if (park_distance_ > 0 && crossing.face >= 0) kept += park_distance_ * mesh.face_normal(crossing.face);
+    if (park_distance_ > 0 && crossing.face >= 0)
+      kept += park_distance_ * mesh.face_normal(crossing.face);
     integrator.retire(p, record.status, kept);
     records_.push_back(record);
   }
@@ -113,10 +114,18 @@ FateCounts ParticleFates::recount(const particles::MreIntegrator& integrator) co
   for (std::size_t p = 0; p < c.injected; ++p) {
     switch (s.status_of(p)) {
       case ParticleStatus::active:
-      case ParticleStatus::outside: ++c.inside; break;
-      case ParticleStatus::exited: ++c.exited.at(static_cast<std::size_t>(boundary_of(p))); break;
-      case ParticleStatus::deposited: ++c.deposited.at(static_cast<std::size_t>(boundary_of(p))); break;
-      case ParticleStatus::lost: ++c.lost; break;
+      case ParticleStatus::outside:
+        ++c.inside;
+        break;
+      case ParticleStatus::exited:
+        ++c.exited.at(static_cast<std::size_t>(boundary_of(p)));
+        break;
+      case ParticleStatus::deposited:
+        ++c.deposited.at(static_cast<std::size_t>(boundary_of(p)));
+        break;
+      case ParticleStatus::lost:
+        ++c.lost;
+        break;
     }
   }
   return c;

@@ -39,7 +39,7 @@ struct FateRecord {
   std::size_t index = 0;  // in the particle store
   double time = 0;        // s
   particles::ParticleStatus status = particles::ParticleStatus::lost;
-  int boundary = -1;      // MeshBoundaries index (-1: lost)
+  int boundary = -1;             // MeshBoundaries index (-1: lost)
   Vec3 position = Vec3::Zero();  // where it crossed the boundary (lost: where it was last)
   Vec3 velocity = Vec3::Zero();
 };

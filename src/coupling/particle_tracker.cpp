@@ -10,7 +10,8 @@ ParticleTracker::ParticleTracker(const MeshBoundaries& boundaries, const MeshFlo
                                  double start_time)
     : boundaries_(boundaries), flow_(flow), integrator_(flow, model, time_step, start_time) {
   if (&boundaries.mesh() != &flow.mesh()) {
-    throw std::invalid_argument("ParticleTracker: the boundaries and the flow are on different meshes");
+    throw std::invalid_argument(
+        "ParticleTracker: the boundaries and the flow are on different meshes");
   }
 }
 
@@ -52,7 +53,8 @@ bool ParticleTracker::run(double end_time, const Observer& observer) {
   bool stopped = false;
   integrator_.run(end_time, [&](const particles::MreIntegrator& m) {
     fates_->resolve(integrator_, m.time());
-    if (check_every_ > 0 && m.step_count() % check_every_ == 0) fates_->check_conservation(integrator_);
+    if (check_every_ > 0 && m.step_count() % check_every_ == 0)
+      fates_->check_conservation(integrator_);
     if (observer && !observer(*this)) {
       stopped = true;
       return false;

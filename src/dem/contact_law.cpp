@@ -28,8 +28,8 @@ PairCoefficients pair_coefficients(const ContactSettings& settings, const Materi
   c.effective_shear_modulus = effective_shear_modulus(a, b);
   c.normal_stiffness = settings.normal_stiffness;
   c.tangential_stiffness = settings.tangential_stiffness_ratio * settings.normal_stiffness;
-  const NormalLaw normal = settings.law == ContactLaw::hertz_mindlin ? NormalLaw::hertz
-                                                                     : NormalLaw::linear;
+  const NormalLaw normal =
+      settings.law == ContactLaw::hertz_mindlin ? NormalLaw::hertz : NormalLaw::linear;
   c.normal_damping = damping_for_restitution(normal, pair.restitution);
   c.tangential_damping = settings.tangential_damping ? c.normal_damping : 0.0;
   c.friction = pair.friction;

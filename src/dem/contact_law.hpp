@@ -74,17 +74,17 @@ struct ContactKinematics {
 };
 
 struct ContactResult {
-  Vec3 force;              // on body 1 (body 2 gets −force) (N)
-  Vec3 tangential_force;   // its tangential part (N), for torques r × F_t
-  Vec3 rolling_torque;     // on body 1 (body 2 gets −rolling_torque) (N m)
-  double normal_force;     // F_n ≥ 0 (N)
-  bool sliding;            // the Coulomb slider slipped
+  Vec3 force;             // on body 1 (body 2 gets −force) (N)
+  Vec3 tangential_force;  // its tangential part (N), for torques r × F_t
+  Vec3 rolling_torque;    // on body 1 (body 2 gets −rolling_torque) (N m)
+  double normal_force;    // F_n ≥ 0 (N)
+  bool sliding;           // the Coulomb slider slipped
 };
 
 // State of one contact carried from step to step.
 struct ContactHistory {
-  Vec3 displacement = Vec3::Zero();          // ξ (m)
-  Vec3 tangential_velocity = Vec3::Zero();   // u_t at the previous step (m/s)
+  Vec3 displacement = Vec3::Zero();         // ξ (m)
+  Vec3 tangential_velocity = Vec3::Zero();  // u_t at the previous step (m/s)
 };
 
 // The contact force at the end of a step of length `dt` (s). ξ advances by the trapezoidal rule,
@@ -136,8 +136,8 @@ inline ContactResult evaluate_contact(const PairCoefficients& c, const ContactKi
     // makes ξ point forward when η|u_t| > μ F_n, and a stiffening Hertz–Mindlin spring then
     // drives the friction force forward for a while (measured: 14 % of the tangential impulse
     // lost at 60°, e = 0.5, tests/dem/test_oblique_impact.cpp).
-    history = tangential_stiffness > 0 ? Vec3(-tangential_force / tangential_stiffness)
-                                       : Vec3::Zero();
+    history =
+        tangential_stiffness > 0 ? Vec3(-tangential_force / tangential_stiffness) : Vec3::Zero();
   }
 
   Vec3 rolling = Vec3::Zero();

@@ -14,7 +14,9 @@ namespace riley::dem {
 
 namespace {
 
-double sphere_volume(double a) { return 4.0 / 3.0 * std::numbers::pi * a * a * a; }
+double sphere_volume(double a) {
+  return 4.0 / 3.0 * std::numbers::pi * a * a * a;
+}
 
 // Elastic energy stored in a contact: Hertz (8/15) E* √R* δ^{5/2}, linear ½ k_n δ², plus the
 // tangential spring ½ k_t |ξ|².
@@ -34,7 +36,9 @@ std::uint64_t wall_key(std::size_t wall, SurfaceFeature feature, int id) {
   return (static_cast<std::uint64_t>(wall + 1) << 34) |
          (static_cast<std::uint64_t>(feature) << 32) | static_cast<std::uint32_t>(id);
 }
-std::size_t wall_of_key(std::uint64_t key) { return static_cast<std::size_t>(key >> 34) - 1; }
+std::size_t wall_of_key(std::uint64_t key) {
+  return static_cast<std::size_t>(key >> 34) - 1;
+}
 
 }  // namespace
 
@@ -45,8 +49,8 @@ struct ContactEvent {
   double normal_velocity;
   double tangential_velocity;
   Vec3 contact_point;
-  int wall = -1;          // wall index for wear
-  int triangle = -1;      // wear: triangle and barycentric coordinates of the contact point
+  int wall = -1;      // wall index for wear
+  int triangle = -1;  // wear: triangle and barycentric coordinates of the contact point
   std::array<double, 3> barycentric{};
 };
 
@@ -60,7 +64,7 @@ struct ContactModel::ThreadScratch {
 
 struct ContactModel::WallContact {
   std::uint64_t key;
-  Vec3 normal;         // from the particle to the wall (world)
+  Vec3 normal;  // from the particle to the wall (world)
   double overlap;
   Vec3 contact_point;  // world
   int triangle;
@@ -132,8 +136,14 @@ int ContactModel::find_wall_contacts(std::size_t w, const Vec3& x, double a, Wal
       const Vec3 n = place.direction_to_world(wall.direction);
       const double d = (x - p).dot(n);
       if (d < a && d > -a) {
-        out[found++] = {wall_key(w, SurfaceFeature::face, 0), -n, a - d, Vec3(x - d * n), -1,
-                        SurfaceFeature::face, 0, {}};
+        out[found++] = {wall_key(w, SurfaceFeature::face, 0),
+                        -n,
+                        a - d,
+                        Vec3(x - d * n),
+                        -1,
+                        SurfaceFeature::face,
+                        0,
+                        {}};
       }
       break;
     }
@@ -148,9 +158,14 @@ int ContactModel::find_wall_contacts(std::size_t w, const Vec3& x, double a, Wal
       const Vec3 er = radial / r;
       const double overlap = wall.inside ? a + r - wall.radius : wall.radius + a - r;
       if (overlap > 0 && overlap < 2 * a) {
-        out[found++] = {wall_key(w, SurfaceFeature::face, 0), wall.inside ? er : Vec3(-er),
-                        overlap, Vec3(p + s * e + wall.radius * er), -1,
-                        SurfaceFeature::face, 0, {}};
+        out[found++] = {wall_key(w, SurfaceFeature::face, 0),
+                        wall.inside ? er : Vec3(-er),
+                        overlap,
+                        Vec3(p + s * e + wall.radius * er),
+                        -1,
+                        SurfaceFeature::face,
+                        0,
+                        {}};
       }
       break;
     }
@@ -175,7 +190,13 @@ int ContactModel::find_wall_contacts(std::size_t w, const Vec3& x, double a, Wal
         if (duplicate || n == 32) continue;
         const double d = std::sqrt(d2);
         if (!(d > 1e-12 * a)) continue;  // centre on the surface: no direction
-        local[n++] = {wall_key(w, cp.feature, id), gap / d, a - d, cp.point, *t, cp.feature, id,
+        local[n++] = {wall_key(w, cp.feature, id),
+                      gap / d,
+                      a - d,
+                      cp.point,
+                      *t,
+                      cp.feature,
+                      id,
                       cp.barycentric};
       }
       // The active-feature rule: an edge touched through a touched face, a vertex through a
@@ -222,7 +243,8 @@ void ContactModel::prepare_step(const particles::ParticleStore& s, std::size_t c
   for (std::size_t i = 0; i < s.size(); ++i) a_max = std::max(a_max, s.radius[i]);
   skin_ = settings_.skin > 0 ? settings_.skin : 0.2 * a_max;
   for (Wall& w : walls_) {
-    if (w.kind == WallKind::triangles && (!w.surface->has_grid() || w.surface->grid_reach() < a_max)) {
+    if (w.kind == WallKind::triangles &&
+        (!w.surface->has_grid() || w.surface->grid_reach() < a_max)) {
       w.surface->build_grid(1.05 * a_max);
     }
   }
@@ -384,9 +406,8 @@ void ContactModel::particle_walls(particles::ParticleStore& s, ThreadScratch& w,
         const double ut = (kin.relative_velocity - un * c.normal).norm();
         const bool wear = walls_[wall].record_wear && c.triangle >= 0;
         if (recorder_.is_analytic(i) || wear) {
-          w.events.push_back({i, wall_partner_id(static_cast<int>(wall)), un, ut,
-                              c.contact_point, wear ? static_cast<int>(wall) : -1, c.triangle,
-                              c.barycentric});
+          w.events.push_back({i, wall_partner_id(static_cast<int>(wall)), un, ut, c.contact_point,
+                              wear ? static_cast<int>(wall) : -1, c.triangle, c.barycentric});
         }
       }
       const ContactResult r = evaluate_contact(pc, kin, history, slot < 0, dt);
@@ -516,7 +537,8 @@ ContactModel::Overlap ContactModel::largest_overlap(const particles::ParticleSto
     double a_max = 0;
     for (std::size_t i = 0; i < count; ++i) a_max = std::max(a_max, s.radius[i]);
     for (Wall& w : self.walls_) {
-      if (w.kind == WallKind::triangles && (!w.surface->has_grid() || w.surface->grid_reach() < a_max)) {
+      if (w.kind == WallKind::triangles &&
+          (!w.surface->has_grid() || w.surface->grid_reach() < a_max)) {
         w.surface->build_grid(1.05 * a_max);
       }
     }
@@ -549,13 +571,14 @@ void ContactModel::check_initial_overlaps(const particles::ParticleStore& s, std
                          o.relative, o.particle, partner));
 }
 
-double ContactModel::shortest_contact_duration(const particles::ParticleStore& s,
-                                               std::size_t count, double max_speed) const {
+double ContactModel::shortest_contact_duration(const particles::ParticleStore& s, std::size_t count,
+                                               double max_speed) const {
   if (count == 0) return std::numeric_limits<double>::infinity();
   // t_c grows with a and ρ (t_c ∝ ρ^{2/5} a E*^{-2/5} v^{-1/5}): the smallest, lightest particle
   // of each material against every material present is the shortest contact.
   const int nm = materials_.size();
-  std::vector<double> a_min(static_cast<std::size_t>(nm), 1e300), rho_min(static_cast<std::size_t>(nm), 1e300);
+  std::vector<double> a_min(static_cast<std::size_t>(nm), 1e300),
+      rho_min(static_cast<std::size_t>(nm), 1e300);
   std::vector<bool> present(static_cast<std::size_t>(nm), false);
   for (std::size_t i = 0; i < count; ++i) {
     const auto m = static_cast<std::size_t>(particle_material(i));
@@ -565,9 +588,10 @@ double ContactModel::shortest_contact_duration(const particles::ParticleStore& s
   }
   double shortest = std::numeric_limits<double>::infinity();
   auto consider = [&](const PairCoefficients& c, double radius, double mass) {
-    const double tc = c.law == ContactLaw::hertz_mindlin
-                          ? hertz_impact(c.effective_modulus, radius, mass, max_speed).contact_duration
-                          : linear_contact_duration(c.normal_stiffness, mass, c.normal_damping);
+    const double tc =
+        c.law == ContactLaw::hertz_mindlin
+            ? hertz_impact(c.effective_modulus, radius, mass, max_speed).contact_duration
+            : linear_contact_duration(c.normal_stiffness, mass, c.normal_damping);
     shortest = std::min(shortest, tc);
   };
   for (int i = 0; i < nm; ++i) {

@@ -56,7 +56,7 @@ class ContactModel final : public particles::ExternalForces {
   void compute(particles::ParticleStore& particles, std::size_t count, double t) override;
 
   // ---- what the last compute() found ---------------------------------------------------------
-  std::size_t contact_count() const { return contacts_; }    // touching pairs + wall contacts
+  std::size_t contact_count() const { return contacts_; }  // touching pairs + wall contacts
   std::size_t wall_contact_count() const { return wall_contacts_; }
   double elastic_energy() const { return elastic_energy_; }  // stored in the springs (J)
   Vec3 wall_force(int wall) const;  // force of the particles on the wall (N)
@@ -108,8 +108,8 @@ class ContactModel final : public particles::ExternalForces {
  private:
   struct ThreadScratch;
   struct WallContact;
-  int find_wall_contacts(std::size_t wall_index, const Vec3& x, double radius,
-                         WallContact* out, int capacity) const;
+  int find_wall_contacts(std::size_t wall_index, const Vec3& x, double radius, WallContact* out,
+                         int capacity) const;
   void prepare_step(const particles::ParticleStore& s, std::size_t count, double t);
   void particle_pairs(particles::ParticleStore& s, ThreadScratch& scratch, double dt, double t);
   void particle_walls(particles::ParticleStore& s, ThreadScratch& scratch, double dt, double t);

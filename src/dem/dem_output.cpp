@@ -43,8 +43,9 @@ void write_dataset(hid_t group, const char* name, hid_t type, const void* data, 
 
 void write_attribute(hid_t object, const char* name, long long value) {
   Handle space(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar space");
-  Handle attribute(H5Acreate2(object, name, H5T_NATIVE_LLONG, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                   H5Aclose, std::string("create attribute ") + name);
+  Handle attribute(
+      H5Acreate2(object, name, H5T_NATIVE_LLONG, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+      std::string("create attribute ") + name);
   H5Awrite(attribute.get(), H5T_NATIVE_LLONG, &value);
 }
 
@@ -146,14 +147,19 @@ std::vector<ImpactRecord> read_impacts_hdf5(const std::filesystem::path& file) {
   const auto partner = read_integers(group.get(), "partner_id", count);
   std::vector<ImpactRecord> out(count);
   for (std::size_t i = 0; i < count; ++i) {
-    out[i] = {time[i], particle[i], partner[i], normal[i], tangential[i],
+    out[i] = {time[i],
+              particle[i],
+              partner[i],
+              normal[i],
+              tangential[i],
               Vec3(position[3 * i], position[3 * i + 1], position[3 * i + 2]),
               Vec3(contact[3 * i], contact[3 * i + 1], contact[3 * i + 2])};
   }
   return out;
 }
 
-void write_fluxes_hdf5(const std::filesystem::path& file, const std::vector<FluxSurface>& surfaces) {
+void write_fluxes_hdf5(const std::filesystem::path& file,
+                       const std::vector<FluxSurface>& surfaces) {
   {
     Handle h5(H5Fcreate(temporary(file).c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
               "create " + temporary(file).string());

@@ -85,8 +85,8 @@ void FluxCounter::observe(const particles::ParticleStore& s, std::size_t count, 
         const Vec3 normal = (v[n[1]] - v[n[0]]).cross(v[n[2]] - v[n[0]]);
         const int direction = (p1 - p0).dot(normal) > 0 ? 1 : -1;
         (direction > 0 ? f.crossings_positive : f.crossings_negative) += 1;
-        f.records.push_back({t, s.id[i], direction, p0 + *hit * (p1 - p0),
-                             Vec3(s.vx[i], s.vy[i], s.vz[i])});
+        f.records.push_back(
+            {t, s.id[i], direction, p0 + *hit * (p1 - p0), Vec3(s.vx[i], s.vy[i], s.vz[i])});
         break;  // once per surface and step
       }
     }

@@ -21,11 +21,11 @@ std::shared_ptr<TriangleSurface> rectangle_surface(const Vec3& centre, const Vec
                                                    const Vec3& half_v);
 
 struct FluxRecord {
-  double time = 0;                // t at the end of the step (s)
+  double time = 0;  // t at the end of the step (s)
   std::int64_t particle_id = -1;
-  int direction = 0;              // +1 along the normal, −1 against it
-  Vec3 point = Vec3::Zero();      // where the segment crosses (m)
-  Vec3 velocity = Vec3::Zero();   // particle velocity at t (m/s)
+  int direction = 0;             // +1 along the normal, −1 against it
+  Vec3 point = Vec3::Zero();     // where the segment crosses (m)
+  Vec3 velocity = Vec3::Zero();  // particle velocity at t (m/s)
 };
 
 struct FluxSurface {

@@ -14,7 +14,9 @@ void ImpactRecorder::set_analytic(std::vector<std::uint8_t> flags) {
   used_.assign(particles_.size(), 0);
 }
 
-void ImpactRecorder::begin_step() { std::fill(used_.begin(), used_.end(), 0); }
+void ImpactRecorder::begin_step() {
+  std::fill(used_.begin(), used_.end(), 0);
+}
 
 void ImpactRecorder::put(std::size_t particle_index, const ImpactRecord& record) {
   if (!is_analytic(particle_index)) return;

@@ -15,15 +15,17 @@
 namespace riley::dem {
 
 // Partner of an impact: a particle id (≥ 0) or wall w as −1 − w.
-inline std::int64_t wall_partner_id(int wall) { return -1 - static_cast<std::int64_t>(wall); }
+inline std::int64_t wall_partner_id(int wall) {
+  return -1 - static_cast<std::int64_t>(wall);
+}
 
 struct ImpactRecord {
-  double time = 0;                  // t (s)
-  std::int64_t particle_id = -1;    // the analytic particle
-  std::int64_t partner_id = -1;     // see wall_partner_id
-  double normal_velocity = 0;       // U_n = (v_rel · n) at the start of the contact (m/s), > 0
-  double tangential_velocity = 0;   // |v_rel − U_n n| (m/s)
-  Vec3 position = Vec3::Zero();     // centre of the analytic particle (m)
+  double time = 0;                    // t (s)
+  std::int64_t particle_id = -1;      // the analytic particle
+  std::int64_t partner_id = -1;       // see wall_partner_id
+  double normal_velocity = 0;         // U_n = (v_rel · n) at the start of the contact (m/s), > 0
+  double tangential_velocity = 0;     // |v_rel − U_n n| (m/s)
+  Vec3 position = Vec3::Zero();       // centre of the analytic particle (m)
   Vec3 contact_point = Vec3::Zero();  // (m)
 };
 

@@ -13,8 +13,8 @@ namespace riley::dem {
 
 struct Material {
   std::string name = "default";
-  double young_modulus = 1e8;   // E (Pa)
-  double poisson_ratio = 0.3;   // ν (−), 0 ≤ ν < 0.5
+  double young_modulus = 1e8;  // E (Pa)
+  double poisson_ratio = 0.3;  // ν (−), 0 ≤ ν < 0.5
 };
 
 // What a pair of materials does at a contact besides elasticity.
@@ -35,7 +35,9 @@ inline double effective_shear_modulus(const Material& a, const Material& b) {
 }
 
 // Harmonic combination 1/(1/a + 1/b) of radii or masses; b = 0 stands for an infinite wall.
-inline double effective_of_pair(double a, double b) { return b > 0 ? a * b / (a + b) : a; }
+inline double effective_of_pair(double a, double b) {
+  return b > 0 ? a * b / (a + b) : a;
+}
 
 // Materials and their pair properties: pair(i, j) = pair(j, i).
 class MaterialTable {

@@ -132,10 +132,12 @@ void NeighbourList::build(const particles::ParticleStore& s, std::size_t count, 
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < count; ++i) {
     std::size_t k = offsets_[i];
-    for_each_candidate(i, [&](std::uint32_t j) { pairs_[k++].partner = static_cast<std::int32_t>(j); });
+    for_each_candidate(
+        i, [&](std::uint32_t j) { pairs_[k++].partner = static_cast<std::int32_t>(j); });
     PairState* row = pairs_.data() + offsets_[i];
     PairState* row_end = pairs_.data() + offsets_[i + 1];
-    std::sort(row, row_end, [](const PairState& a, const PairState& b) { return a.partner < b.partner; });
+    std::sort(row, row_end,
+              [](const PairState& a, const PairState& b) { return a.partner < b.partner; });
     if (old_pairs_.empty()) continue;
     // Carry the contact states over (both rows sorted by partner).
     const PairState* old = old_pairs_.data() + old_offsets_[i];

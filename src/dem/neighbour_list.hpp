@@ -24,9 +24,9 @@
 namespace riley::dem {
 
 struct PairState {
-  ContactHistory history;       // tangential spring elongation ξ, previous u_t
-  std::int32_t partner = -1;    // j
-  std::uint8_t touching = 0;    // in contact at the previous step
+  ContactHistory history;     // tangential spring elongation ξ, previous u_t
+  std::int32_t partner = -1;  // j
+  std::uint8_t touching = 0;  // in contact at the previous step
 };
 
 class NeighbourList {

@@ -22,8 +22,8 @@ double acceleration(NormalLaw law, double x, double v, double damping) {
   double elastic, stiffness;
   if (law == NormalLaw::hertz) {
     const double root = std::sqrt(x);
-    elastic = x * root;       // x^{3/2}
-    stiffness = 1.5 * root;   // d/dx x^{3/2}
+    elastic = x * root;      // x^{3/2}
+    stiffness = 1.5 * root;  // d/dx x^{3/2}
   } else {
     elastic = x;
     stiffness = 1.0;

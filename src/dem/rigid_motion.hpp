@@ -25,9 +25,10 @@ class Placement {
   Placement(const RigidMotion& motion, double t)
       : motion_(motion), center_(motion.center + motion.velocity * t) {
     const double angle = motion.angular_velocity.norm() * t;
-    rotation_ = angle > 0
-                    ? Eigen::AngleAxisd(angle, motion.angular_velocity.normalized()).toRotationMatrix()
-                    : Mat3::Identity();
+    rotation_ =
+        angle > 0
+            ? Eigen::AngleAxisd(angle, motion.angular_velocity.normalized()).toRotationMatrix()
+            : Mat3::Identity();
   }
   Vec3 to_world(const Vec3& body) const { return center_ + rotation_ * (body - motion_.center); }
   Vec3 to_body(const Vec3& world) const {

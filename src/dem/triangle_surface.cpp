@@ -11,8 +11,7 @@
 
 namespace riley::dem {
 
-ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b,
-                                       const Vec3& c) {
+ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0 && d2 <= 0) return {a, SurfaceFeature::vertex, 0, {1, 0, 0}};
@@ -56,7 +55,8 @@ TriangleSurface::TriangleSurface(std::vector<Vec3> vertices,
     const auto& tri = triangles_[t];
     for (int v : tri) {
       if (v < 0 || v >= n) {
-        throw core::InputError(source_, fmt::format("triangle {} refers to vertex {} of {}", t, v, n));
+        throw core::InputError(source_,
+                               fmt::format("triangle {} refers to vertex {} of {}", t, v, n));
       }
     }
     const Vec3 &a = vertices_[tri[0]], &b = vertices_[tri[1]], &c = vertices_[tri[2]];
@@ -72,8 +72,8 @@ TriangleSurface::TriangleSurface(std::vector<Vec3> vertices,
     for (int k = 0; k < 3; ++k) {
       const int u = tri[k], w = tri[(k + 1) % 3];
       const auto key = std::minmax(u, w);
-      auto [it, inserted] = edge_ids.try_emplace({key.first, key.second},
-                                                 static_cast<int>(edges_.size()));
+      auto [it, inserted] =
+          edge_ids.try_emplace({key.first, key.second}, static_cast<int>(edges_.size()));
       if (inserted) edges_.push_back({key.first, key.second});
       triangle_edges_[t][k] = it->second;
     }
@@ -108,9 +108,8 @@ TriangleSurface TriangleSurface::from_gmsh(const std::filesystem::path& file,
   if (input.dimension == 3) {
     if (!take_group(input.boundaries, true)) {
       for (const auto& g : input.boundaries) names.push_back(g.name);
-      throw core::InputError(file.string(),
-                             fmt::format("no boundary '{}' (boundaries: {})", boundary,
-                                         fmt::join(names, ", ")));
+      throw core::InputError(file.string(), fmt::format("no boundary '{}' (boundaries: {})",
+                                                        boundary, fmt::join(names, ", ")));
     }
   } else if (boundary.empty()) {
     triangle_nodes.assign(input.elements.begin(), input.elements.end());
@@ -139,9 +138,12 @@ TriangleSurface TriangleSurface::from_gmsh(const std::filesystem::path& file,
 
 int TriangleSurface::feature_id(std::size_t t, SurfaceFeature feature, int local) const {
   switch (feature) {
-    case SurfaceFeature::face: return static_cast<int>(t);
-    case SurfaceFeature::edge: return triangle_edges_[t][local];
-    case SurfaceFeature::vertex: return triangles_[t][local];
+    case SurfaceFeature::face:
+      return static_cast<int>(t);
+    case SurfaceFeature::edge:
+      return triangle_edges_[t][local];
+    case SurfaceFeature::vertex:
+      return triangles_[t][local];
   }
   return -1;
 }
@@ -181,8 +183,8 @@ void TriangleSurface::build_grid(double reach) {
     for (long long i = first[0]; i <= last[0]; ++i) {
       for (long long j = first[1]; j <= last[1]; ++j) {
         for (long long k = first[2]; k <= last[2]; ++k) {
-          const Vec3 centre = origin_ + cell_size_ * Vec3(double(i) + 0.5, double(j) + 0.5,
-                                                          double(k) + 0.5);
+          const Vec3 centre =
+              origin_ + cell_size_ * Vec3(double(i) + 0.5, double(j) + 0.5, double(k) + 0.5);
           const Vec3 q = closest_point_on_triangle(centre, a, b, c).point;
           if ((q - centre).norm() <= reach + half_diagonal) {
             entries.emplace_back(cell_key(i, j, k), static_cast<std::int32_t>(t));
@@ -208,9 +210,9 @@ void TriangleSurface::build_grid(double reach) {
 
 TriangleSurface::Range TriangleSurface::triangles_near(const Vec3& p) const {
   const Vec3 q = (p - origin_) / cell_size_;
-  const auto key = cell_key(static_cast<long long>(std::floor(q.x())),
-                            static_cast<long long>(std::floor(q.y())),
-                            static_cast<long long>(std::floor(q.z())));
+  const auto key =
+      cell_key(static_cast<long long>(std::floor(q.x())), static_cast<long long>(std::floor(q.y())),
+               static_cast<long long>(std::floor(q.z())));
   const auto it = cell_index_.find(key);
   if (it == cell_index_.end()) return {nullptr, nullptr};
   return {cell_items_.data() + cell_offsets_[it->second],

@@ -16,7 +16,8 @@ void VelocityVerlet::add_particles(const std::vector<Vec3>& positions, double ra
                                    double density, const Vec3& velocity,
                                    const Vec3& angular_velocity) {
   if (prepared_) throw std::logic_error("VelocityVerlet: add particles before the run");
-  for (const Vec3& p : positions) pending_.push_back({p, velocity, angular_velocity, radius, density});
+  for (const Vec3& p : positions)
+    pending_.push_back({p, velocity, angular_velocity, radius, density});
 }
 
 void VelocityVerlet::set_velocities(const std::vector<Vec3>& velocities) {

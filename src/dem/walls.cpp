@@ -14,8 +14,7 @@ Wall Wall::plane(const Vec3& point, const Vec3& normal, int material) {
   return w;
 }
 
-Wall Wall::cylinder(const Vec3& point, const Vec3& axis, double radius, bool inside,
-                    int material) {
+Wall Wall::cylinder(const Vec3& point, const Vec3& axis, double radius, bool inside, int material) {
   if (!(axis.norm() > 0) || !(radius > 0)) {
     throw std::invalid_argument("Wall::cylinder: the axis must be non-zero, the radius positive");
   }

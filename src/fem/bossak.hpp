@@ -25,8 +25,8 @@ struct BossakParameters {
 };
 
 struct BossakCoefficients {
-  double mass_factor = 0.0;           // m = (1 − α_B)/(γ Δt)
-  double acceleration_factor = 0.0;   // c = (1 − α_B)(1 − γ)/γ − α_B
+  double mass_factor = 0.0;          // m = (1 − α_B)/(γ Δt)
+  double acceleration_factor = 0.0;  // c = (1 − α_B)(1 − γ)/γ − α_B
   double time_step = 0.0;
   double gamma = 1.0;
 

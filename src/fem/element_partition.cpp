@@ -43,9 +43,9 @@ ElementPartition::ElementPartition(const mesh::Mesh& mesh, int threads)
 }
 
 double ElementPartition::duplication() const {
-  return element_count_ == 0 ? 1.0
-                             : static_cast<double>(elements_.size()) /
-                                   static_cast<double>(element_count_);
+  return element_count_ == 0
+             ? 1.0
+             : static_cast<double>(elements_.size()) / static_cast<double>(element_count_);
 }
 
 int assembly_threads(Index elements) {

@@ -1,5 +1,5 @@
-#include "fem/parallel.hpp"
 #include "fem/error_norms.hpp"
+#include "fem/parallel.hpp"
 
 #include <cmath>
 
@@ -70,7 +70,8 @@ SolutionErrors errors(const FluidSolver& solver, const VectorExpression& velocit
 
 SolutionErrors solution_errors(const FluidSolver& solver, const VectorExpression& velocity,
                                const Expression& pressure, double t, bool remove_pressure_mean) {
-  if (solver.dimension() == 2) return errors<2>(solver, velocity, pressure, t, remove_pressure_mean);
+  if (solver.dimension() == 2)
+    return errors<2>(solver, velocity, pressure, t, remove_pressure_mean);
   return errors<3>(solver, velocity, pressure, t, remove_pressure_mean);
 }
 

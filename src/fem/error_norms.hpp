@@ -7,10 +7,10 @@
 namespace riley::fem {
 
 struct SolutionErrors {
-  double velocity = 0.0;        // ‖u_h − u‖_L²
-  double pressure = 0.0;        // ‖p_h − p‖_L² (Pa), means removed if asked
-  double velocity_norm = 0.0;   // ‖u‖_L², for relative errors
-  double pressure_norm = 0.0;   // ‖p‖_L² (mean removed if asked)
+  double velocity = 0.0;       // ‖u_h − u‖_L²
+  double pressure = 0.0;       // ‖p_h − p‖_L² (Pa), means removed if asked
+  double velocity_norm = 0.0;  // ‖u‖_L², for relative errors
+  double pressure_norm = 0.0;  // ‖p‖_L² (mean removed if asked)
 };
 
 // `pressure` in Pa. With remove_pressure_mean, p_h and p are compared up to their means

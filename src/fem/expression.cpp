@@ -21,13 +21,11 @@ struct FunctionName {
 };
 
 constexpr std::array<FunctionName, 20> kFunctions = {{
-    {"sin", Op::sin, 1},     {"cos", Op::cos, 1},     {"tan", Op::tan, 1},
-    {"asin", Op::asin, 1},   {"acos", Op::acos, 1},   {"atan", Op::atan, 1},
-    {"sinh", Op::sinh, 1},   {"cosh", Op::cosh, 1},   {"tanh", Op::tanh, 1},
-    {"exp", Op::exp, 1},     {"log", Op::log, 1},     {"sqrt", Op::sqrt, 1},
-    {"abs", Op::abs, 1},     {"floor", Op::floor, 1}, {"ceil", Op::ceil, 1},
-    {"atan2", Op::atan2, 2}, {"pow", Op::pow, 2},     {"min", Op::min, 2},
-    {"max", Op::max, 2},     {"", Op::number, 0},
+    {"sin", Op::sin, 1},   {"cos", Op::cos, 1},     {"tan", Op::tan, 1},   {"asin", Op::asin, 1},
+    {"acos", Op::acos, 1}, {"atan", Op::atan, 1},   {"sinh", Op::sinh, 1}, {"cosh", Op::cosh, 1},
+    {"tanh", Op::tanh, 1}, {"exp", Op::exp, 1},     {"log", Op::log, 1},   {"sqrt", Op::sqrt, 1},
+    {"abs", Op::abs, 1},   {"floor", Op::floor, 1}, {"ceil", Op::ceil, 1}, {"atan2", Op::atan2, 2},
+    {"pow", Op::pow, 2},   {"min", Op::min, 2},     {"max", Op::max, 2},   {"", Op::number, 0},
 }};
 
 // Recursive-descent parser emitting postfix code.
@@ -141,8 +139,8 @@ class Parser {
         if (!accept('(')) fail("expected '(' after " + std::string(name));
         expression();
         for (int k = 1; k < f.arguments; ++k) {
-          if (!accept(',')) fail(std::string(name) + " takes " + std::to_string(f.arguments) +
-                                 " arguments");
+          if (!accept(','))
+            fail(std::string(name) + " takes " + std::to_string(f.arguments) + " arguments");
           expression();
         }
         if (!accept(')')) fail("expected ')' to close " + std::string(name));
@@ -218,35 +216,101 @@ double Expression::evaluate(double x, double y, double z, double t) const {
   int top = -1;
   for (const auto& [op, value] : code_) {
     switch (op) {
-      case Op::number: stack[++top] = value; break;
-      case Op::x: stack[++top] = x; break;
-      case Op::y: stack[++top] = y; break;
-      case Op::z: stack[++top] = z; break;
-      case Op::t: stack[++top] = t; break;
-      case Op::add: --top; stack[top] += stack[top + 1]; break;
-      case Op::sub: --top; stack[top] -= stack[top + 1]; break;
-      case Op::mul: --top; stack[top] *= stack[top + 1]; break;
-      case Op::div: --top; stack[top] /= stack[top + 1]; break;
-      case Op::pow: --top; stack[top] = std::pow(stack[top], stack[top + 1]); break;
-      case Op::atan2: --top; stack[top] = std::atan2(stack[top], stack[top + 1]); break;
-      case Op::min: --top; stack[top] = std::min(stack[top], stack[top + 1]); break;
-      case Op::max: --top; stack[top] = std::max(stack[top], stack[top + 1]); break;
-      case Op::neg: stack[top] = -stack[top]; break;
-      case Op::sin: stack[top] = std::sin(stack[top]); break;
-      case Op::cos: stack[top] = std::cos(stack[top]); break;
-      case Op::tan: stack[top] = std::tan(stack[top]); break;
-      case Op::asin: stack[top] = std::asin(stack[top]); break;
-      case Op::acos: stack[top] = std::acos(stack[top]); break;
-      case Op::atan: stack[top] = std::atan(stack[top]); break;
-      case Op::sinh: stack[top] = std::sinh(stack[top]); break;
-      case Op::cosh: stack[top] = std::cosh(stack[top]); break;
-      case Op::tanh: stack[top] = std::tanh(stack[top]); break;
-      case Op::exp: stack[top] = std::exp(stack[top]); break;
-      case Op::log: stack[top] = std::log(stack[top]); break;
-      case Op::sqrt: stack[top] = std::sqrt(stack[top]); break;
-      case Op::abs: stack[top] = std::abs(stack[top]); break;
-      case Op::floor: stack[top] = std::floor(stack[top]); break;
-      case Op::ceil: stack[top] = std::ceil(stack[top]); break;
+      case Op::number:
+        stack[++top] = value;
+        break;
+      case Op::x:
+        stack[++top] = x;
+        break;
+      case Op::y:
+        stack[++top] = y;
+        break;
+      case Op::z:
+        stack[++top] = z;
+        break;
+      case Op::t:
+        stack[++top] = t;
+        break;
+      case Op::add:
+        --top;
+        stack[top] += stack[top + 1];
+        break;
+      case Op::sub:
+        --top;
+        stack[top] -= stack[top + 1];
+        break;
+      case Op::mul:
+        --top;
+        stack[top] *= stack[top + 1];
+        break;
+      case Op::div:
+        --top;
+        stack[top] /= stack[top + 1];
+        break;
+      case Op::pow:
+        --top;
+        stack[top] = std::pow(stack[top], stack[top + 1]);
+        break;
+      case Op::atan2:
+        --top;
+        stack[top] = std::atan2(stack[top], stack[top + 1]);
+        break;
+      case Op::min:
+        --top;
+        stack[top] = std::min(stack[top], stack[top + 1]);
+        break;
+      case Op::max:
+        --top;
+        stack[top] = std::max(stack[top], stack[top + 1]);
+        break;
+      case Op::neg:
+        stack[top] = -stack[top];
+        break;
+      case Op::sin:
+        stack[top] = std::sin(stack[top]);
+        break;
+      case Op::cos:
+        stack[top] = std::cos(stack[top]);
+        break;
+      case Op::tan:
+        stack[top] = std::tan(stack[top]);
+        break;
+      case Op::asin:
+        stack[top] = std::asin(stack[top]);
+        break;
+      case Op::acos:
+        stack[top] = std::acos(stack[top]);
+        break;
+      case Op::atan:
+        stack[top] = std::atan(stack[top]);
+        break;
+      case Op::sinh:
+        stack[top] = std::sinh(stack[top]);
+        break;
+      case Op::cosh:
+        stack[top] = std::cosh(stack[top]);
+        break;
+      case Op::tanh:
+        stack[top] = std::tanh(stack[top]);
+        break;
+      case Op::exp:
+        stack[top] = std::exp(stack[top]);
+        break;
+      case Op::log:
+        stack[top] = std::log(stack[top]);
+        break;
+      case Op::sqrt:
+        stack[top] = std::sqrt(stack[top]);
+        break;
+      case Op::abs:
+        stack[top] = std::abs(stack[top]);
+        break;
+      case Op::floor:
+        stack[top] = std::floor(stack[top]);
+        break;
+      case Op::ceil:
+        stack[top] = std::ceil(stack[top]);
+        break;
     }
   }
   return stack[0];

@@ -28,9 +28,35 @@ class Expression {
   const std::string& text() const { return text_; }
 
   enum class Op : unsigned char {
-    number, x, y, z, t, add, sub, mul, div, pow, neg,
-    sin, cos, tan, asin, acos, atan, sinh, cosh, tanh, exp, log, sqrt, abs, floor, ceil,
-    atan2, min, max
+    number,
+    x,
+    y,
+    z,
+    t,
+    add,
+    sub,
+    mul,
+    div,
+    pow,
+    neg,
+    sin,
+    cos,
+    tan,
+    asin,
+    acos,
+    atan,
+    sinh,
+    cosh,
+    tanh,
+    exp,
+    log,
+    sqrt,
+    abs,
+    floor,
+    ceil,
+    atan2,
+    min,
+    max
   };
   struct Instruction {
     Op op;

@@ -6,8 +6,8 @@
 #include <algorithm>
 
 #include "fem/fluid_solver_impl.hpp"
-#include "fem/parallel.hpp"
 #include "fem/navier_stokes_kernel.hpp"
+#include "fem/parallel.hpp"
 #include "fem/quadrature.hpp"
 
 namespace riley::fem {
@@ -103,7 +103,7 @@ void compute_viscosities(FluidSolver::Impl& s) {
   constexpr int B = Dim + 1;
   const Index count = s.mesh.element_count();
   const Rheology& rheology = s.settings.rheology;
-#pragma omp parallel for schedule(static) if (static_cast<std::size_t>(count) >= kParallelElements)
+#pragma omp parallel for schedule(static) if (static_cast <std::size_t>(count) >= kParallelElements)
   for (Index e = 0; e < count; ++e) {
     const auto nodes = s.mesh.element_nodes(e);
     Mat3 gradient = Mat3::Zero();  // G(i, j) = ∂u_i/∂x_j, constant on a P1 element
@@ -183,7 +183,8 @@ void assemble_stress_loads(FluidSolver::Impl& s) {
       const ElementGeometry<Dim> g = gather_geometry<Dim>(s.mesh, e);
       Eigen::Matrix<double, Dim, Dim + 1> u;
       for (int a = 0; a <= Dim; ++a) {
-        for (int i = 0; i < Dim; ++i) u(i, a) = s.unknowns[static_cast<std::size_t>(nodes[a]) * B + i];
+        for (int i = 0; i < Dim; ++i)
+          u(i, a) = s.unknowns[static_cast<std::size_t>(nodes[a]) * B + i];
       }
       const Eigen::Matrix<double, Dim, Dim> grad_u = u * g.gradients.transpose();
       const Eigen::Matrix<double, Dim, Dim> stress =
@@ -205,7 +206,7 @@ template <int Dim>
 void compute_stress_divergence(FluidSolver::Impl& s) {
   constexpr int D2 = Dim * Dim;
   const Index count = s.mesh.element_count();
-#pragma omp parallel for schedule(static) if (static_cast<std::size_t>(count) >= kParallelElements)
+#pragma omp parallel for schedule(static) if (static_cast <std::size_t>(count) >= kParallelElements)
   for (Index e = 0; e < count; ++e) {
     const auto nodes = s.mesh.element_nodes(e);
     for (int i = 0; i < Dim; ++i) {
@@ -226,7 +227,7 @@ void compute_subscales(FluidSolver::Impl& s, const BossakCoefficients& c) {
   const KernelSettings settings = kernel_settings<Dim>(s, c, false);
   const std::size_t points = degree2_rule<Dim>().size();
   const Index count = s.mesh.element_count();
-#pragma omp parallel for schedule(static) if (static_cast<std::size_t>(count) >= kParallelElements)
+#pragma omp parallel for schedule(static) if (static_cast <std::size_t>(count) >= kParallelElements)
   for (Index e = 0; e < count; ++e) {
     const auto nodes = s.mesh.element_nodes(e);
     const ElementGeometry<Dim> g = gather_geometry<Dim>(s.mesh, e);

@@ -73,8 +73,9 @@ BoundarySpec read_boundary(io::CaseFile& c, const std::string& name) {
     b.profile = read_named(c, b.key + ".profile", VelocityProfile::uniform, kProfileNames);
     if (b.profile == VelocityProfile::uniform) {
       if (!c.has(b.key + ".value")) {
-        c.fail(b.key, "a velocity boundary needs 'value' (a vector [x, y, z] in m/s, or a table "
-                      "of expressions {x = \"...\", y = \"...\", z = \"...\"}) or a 'profile'");
+        c.fail(b.key,
+               "a velocity boundary needs 'value' (a vector [x, y, z] in m/s, or a table "
+               "of expressions {x = \"...\", y = \"...\", z = \"...\"}) or a 'profile'");
       }
       b.value = read_vector(c, b.key + ".value", Vec3::Zero(), "m/s");
     } else {
@@ -96,9 +97,8 @@ BoundarySpec read_boundary(io::CaseFile& c, const std::string& name) {
 FluidCase read_fluid_case(io::CaseFile& c) {
   FluidCase fc;
   fc.mesh_file = c.directory() / c.text("mesh.file");
-  fc.mesh_options.element_size = read_named(c, "mesh.element_size",
-                                            mesh::ElementSizeDefinition::longest_edge,
-                                            kElementSizeNames);
+  fc.mesh_options.element_size = read_named(
+      c, "mesh.element_size", mesh::ElementSizeDefinition::longest_edge, kElementSizeNames);
 
   // Physics.
   FluidSettings& s = fc.settings;
@@ -123,8 +123,8 @@ FluidCase read_fluid_case(io::CaseFile& c) {
   const std::string m = "fluid.solver.";
   s.stabilization = read_named(c, m + "stabilization", Stabilization::asgs, kStabilizationNames);
   s.oss_projection = read_named(c, m + "projection", ProjectionMass::consistent, kProjectionNames);
-  s.viscous_residual = read_named(c, m + "viscous_residual", ViscousResidual::projected_stress,
-                                  kViscousNames);
+  s.viscous_residual =
+      read_named(c, m + "viscous_residual", ViscousResidual::projected_stress, kViscousNames);
   s.dynamic_subscales = c.flag(m + "dynamic_subscales", false);
   s.steady = c.flag(m + "steady", false);
   s.picard_tolerance = c.number(m + "picard_tolerance", 1e-6, NumberRule::between(1e-14, 0.5));
@@ -148,13 +148,15 @@ FluidCase read_fluid_case(io::CaseFile& c) {
     fc.boundaries.push_back(read_boundary(c, name));
   }
   if (fc.boundaries.empty()) {
-    c.fail("fluid.boundaries", "no boundary conditions: add [fluid.boundaries.<name>] tables, one "
-                               "per boundary (gmsh physical group) of the mesh");
+    c.fail("fluid.boundaries",
+           "no boundary conditions: add [fluid.boundaries.<name>] tables, one "
+           "per boundary (gmsh physical group) of the mesh");
   }
 
   // Initial state.
   fc.initial_velocity = read_vector(c, "fluid.initial.velocity", Vec3::Zero(), "m/s");
-  if (c.has("fluid.initial.pressure")) fc.initial_pressure = read_scalar(c, "fluid.initial.pressure", "Pa");
+  if (c.has("fluid.initial.pressure"))
+    fc.initial_pressure = read_scalar(c, "fluid.initial.pressure", "Pa");
 
   // Time.
   fc.start_time = c.number("time.start", 0.0, NumberRule::any(), "s");
@@ -162,7 +164,8 @@ FluidCase read_fluid_case(io::CaseFile& c) {
     fc.end_time = c.number("time.end", NumberRule::any(), "s");
     fc.time_step = c.number("time.step", NumberRule::positive(), "s");
     if (fc.end_time <= fc.start_time) c.fail("time.end", "time.end must be after time.start");
-    fc.step_count = static_cast<long>(std::ceil((fc.end_time - fc.start_time) / fc.time_step - 1e-9));
+    fc.step_count =
+        static_cast<long>(std::ceil((fc.end_time - fc.start_time) / fc.time_step - 1e-9));
   }
 
   // Outputs.
@@ -201,7 +204,8 @@ VectorExpression profile_expression(const io::CaseFile& c, const BoundarySpec& b
   for (int i = 1; i < mesh.dimension; ++i) {
     if (std::abs(normal[i]) > std::abs(normal[axis])) axis = i;
   }
-  if (std::abs(normal[axis]) < 1.0 - 1e-6 || (upper[axis] - lower[axis]) > 1e-9 * (upper - lower).norm()) {
+  if (std::abs(normal[axis]) < 1.0 - 1e-6 ||
+      (upper[axis] - lower[axis]) > 1e-9 * (upper - lower).norm()) {
     c.fail(b.key + ".profile",
            "a '" + std::string(kProfileNames[static_cast<int>(b.profile)]) +
                "' profile needs a plane inlet normal to a coordinate axis (boundary '" + b.name +
@@ -234,9 +238,9 @@ VectorExpression profile_expression(const io::CaseFile& c, const BoundarySpec& b
   VectorExpression v;
   for (int i = 0; i < 3; ++i) {
     const double component = b.max_velocity * direction[i];
-    v[i] = component == 0.0 ? Expression::constant(0.0)
-                            : Expression::parse(fmt::format("{:.17g}*{}", component, shape),
-                                                c.where(b.key));
+    v[i] = component == 0.0
+               ? Expression::constant(0.0)
+               : Expression::parse(fmt::format("{:.17g}*{}", component, shape), c.where(b.key));
   }
   return v;
 }

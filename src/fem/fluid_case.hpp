@@ -24,7 +24,7 @@ struct BoundarySpec {
   BoundaryType type = BoundaryType::no_slip;
   VectorExpression value = constant_vector(0, 0, 0);  // constant or expression
   VelocityProfile profile = VelocityProfile::uniform;
-  double max_velocity = 0.0;  // parabolic/circular: the peak speed (m/s)
+  double max_velocity = 0.0;      // parabolic/circular: the peak speed (m/s)
   std::optional<Vec3> direction;  // parabolic/circular: the flow direction (default: inward)
 };
 
@@ -34,8 +34,8 @@ struct ProbeSpec {
 };
 
 struct FluidOutputSpec {
-  long every = 0;              // VTU every N steps (0: the first and last state only)
-  long forces_every = 1;       // forces.csv and probes.csv every N steps
+  long every = 0;         // VTU every N steps (0: the first and last state only)
+  long forces_every = 1;  // forces.csv and probes.csv every N steps
   std::vector<std::string> force_boundaries;
   std::vector<ProbeSpec> probes;
 };

@@ -9,8 +9,8 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "fem/parallel.hpp"
 #include "fem/fluid_solver_impl.hpp"
+#include "fem/parallel.hpp"
 
 namespace riley::fem {
 namespace {
@@ -107,8 +107,9 @@ void FluidSolver::Impl::build_constraints() {
     }
   }
   for (const auto& group : mesh.boundaries) {
-    const bool has = std::any_of(conditions.begin(), conditions.end(),
-                                 [&](const BoundaryCondition& bc) { return bc.boundary == group.name; });
+    const bool has =
+        std::any_of(conditions.begin(), conditions.end(),
+                    [&](const BoundaryCondition& bc) { return bc.boundary == group.name; });
     if (!has) {
       throw core::InputError("fluid.boundaries",
                              "the mesh boundary '" + group.name +
@@ -121,8 +122,10 @@ void FluidSolver::Impl::build_constraints() {
   for (const auto flag : face_has_condition) unassigned += flag ? 0 : 1;
   if (unassigned > 0) {
     open_boundary = true;
-    core::warn("fluid: {} boundary faces belong to no named boundary; they are traction-free "
-               "(do-nothing)", unassigned);
+    core::warn(
+        "fluid: {} boundary faces belong to no named boundary; they are traction-free "
+        "(do-nothing)",
+        unassigned);
   }
 
   // Dirichlet dofs and slip nodes.

@@ -16,8 +16,8 @@ namespace riley::fem {
 
 // The viscous term of the ASGS residual on P1 elements (navier_stokes_kernel.hpp).
 enum class ViscousResidual {
-  dropped,           // ∇·(2ν∇ˢu_h) = 0 inside P1 elements (the plain method)
-  projected_stress   // ∇·Π(2ν∇ˢu_h), Π the L² projection, from the previous iterate
+  dropped,          // ∇·(2ν∇ˢu_h) = 0 inside P1 elements (the plain method)
+  projected_stress  // ∇·Π(2ν∇ˢu_h), Π the L² projection, from the previous iterate
 };
 
 enum class BoundaryType {
@@ -41,32 +41,32 @@ struct BoundaryCondition {
 };
 
 struct FluidSettings {
-  Rheology rheology;                       // density, viscosity model
+  Rheology rheology;                                       // density, viscosity model
   VectorExpression body_force = constant_vector(0, 0, 0);  // f (m/s², per unit mass)
 
   Stabilization stabilization = Stabilization::asgs;
   ProjectionMass oss_projection = ProjectionMass::consistent;  // Π of the OSS method
   ViscousResidual viscous_residual = ViscousResidual::projected_stress;
   bool dynamic_subscales = false;
-  bool volume_averaged = false;            // thesis §4.8 form (α_f fields)
+  bool volume_averaged = false;  // thesis §4.8 form (α_f fields)
   StabilizationConstants constants{};
 
   bool steady = false;
-  BossakParameters bossak{};               // α_B = −0.3, γ = 0.8
+  BossakParameters bossak{};  // α_B = −0.3, γ = 0.8
   // The first step is backward Euler (no initial acceleration is known; local error O(Δt²),
   // so the scheme stays second order), unless start_with_bossak is set.
   bool start_with_bossak = false;
 
-  double picard_tolerance = 1e-6;          // ‖R_i‖ ≤ tol ‖R_0‖, or ‖δu‖ ≤ tol ‖u‖
+  double picard_tolerance = 1e-6;  // ‖R_i‖ ≤ tol ‖R_0‖, or ‖δu‖ ≤ tol ‖u‖
   int max_picard_iterations = 20;
   // Anderson acceleration of the Picard iterations (anderson.hpp): the number of previous
   // increments mixed in (0: plain Picard).
   int anderson_depth = 0;
   // What to do when Picard reaches max iterations without converging.
   bool fail_if_not_converged = false;
-  double divergence_factor = 1e6;          // ‖R_i‖ > factor ‖R_0‖ (or NaN): SolverError
+  double divergence_factor = 1e6;  // ‖R_i‖ > factor ‖R_0‖ (or NaN): SolverError
 
-  std::string petsc_options;               // empty: kDefaultFluidSolverOptions
+  std::string petsc_options;  // empty: kDefaultFluidSolverOptions
 };
 
 }  // namespace riley::fem

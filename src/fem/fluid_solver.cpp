@@ -1,5 +1,5 @@
-#include "fem/parallel.hpp"
 #include "fem/fluid_solver.hpp"
+#include "fem/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,11 +17,16 @@ namespace riley::fem {
 
 std::string_view to_string(BoundaryType type) {
   switch (type) {
-    case BoundaryType::velocity: return "velocity";
-    case BoundaryType::no_slip: return "no_slip";
-    case BoundaryType::outflow: return "outflow";
-    case BoundaryType::traction: return "traction";
-    case BoundaryType::slip: return "slip";
+    case BoundaryType::velocity:
+      return "velocity";
+    case BoundaryType::no_slip:
+      return "no_slip";
+    case BoundaryType::outflow:
+      return "outflow";
+    case BoundaryType::traction:
+      return "traction";
+    case BoundaryType::slip:
+      return "slip";
   }
   return "?";
 }
@@ -80,20 +85,20 @@ FluidSolver::Impl::Impl(const mesh::Mesh& m, FluidSettings s, std::vector<Bounda
     projector = std::make_unique<L2Projection>(mesh, settings.oss_projection);
   }
   if (settings.dynamic_subscales && !settings.steady) {
-    const std::size_t per_element = (dim == 2 ? degree2_rule<2>().size()
-                                              : degree2_rule<3>().size()) * dim;
+    const std::size_t per_element =
+        (dim == 2 ? degree2_rule<2>().size() : degree2_rule<3>().size()) * dim;
     subscales.assign(elements * per_element, 0.0);
     old_subscales.assign(elements * per_element, 0.0);
   }
   for (int i = 0; i < 3; ++i) {
-    body_force_depends_on_time = body_force_depends_on_time ||
-                                 settings.body_force[i].depends_on_time();
+    body_force_depends_on_time =
+        body_force_depends_on_time || settings.body_force[i].depends_on_time();
   }
   build_constraints();
   compute_lumped_mass();
-  solver = std::make_unique<LinearSolver>(
-      pattern, settings.petsc_options.empty() ? std::string(kDefaultFluidSolverOptions)
-                                              : settings.petsc_options);
+  solver = std::make_unique<LinearSolver>(pattern, settings.petsc_options.empty()
+                                                       ? std::string(kDefaultFluidSolverOptions)
+                                                       : settings.petsc_options);
   solver->set_matrix(matrix);
   solver->set_constant_pressure_null_space(pressure_null_space);
   if (settings.anderson_depth > 0) {
@@ -108,7 +113,7 @@ void FluidSolver::Impl::refresh_partition() {
 
 void FluidSolver::Impl::evaluate_body_force(double t) {
   const Index nodes = mesh.node_count();
-#pragma omp parallel for schedule(static) if (static_cast<std::size_t>(nodes) >= kParallelElements)
+#pragma omp parallel for schedule(static) if (static_cast <std::size_t>(nodes) >= kParallelElements)
   for (Index node = 0; node < nodes; ++node) {
     const Vec3 x = mesh.node(node);
     for (int i = 0; i < dim; ++i) {
@@ -152,9 +157,10 @@ PicardReport FluidSolver::Impl::picard(const BossakCoefficients& coefficients, b
     report.assembly_seconds += timer.seconds();
     report.residuals.push_back(norm);
     if (!std::isfinite(norm)) {
-      throw core::SolverError(fmt::format("fluid: the nonlinear residual is not finite at t = {} "
-                                          "(Picard residuals: {})",
-                                          t, format_history(report.residuals)));
+      throw core::SolverError(
+          fmt::format("fluid: the nonlinear residual is not finite at t = {} "
+                      "(Picard residuals: {})",
+                      t, format_history(report.residuals)));
     }
     if (assembly == 0) reference = norm;
     if (norm <= tolerance * reference || norm == 0.0 || increment_small) {
@@ -162,9 +168,9 @@ PicardReport FluidSolver::Impl::picard(const BossakCoefficients& coefficients, b
       break;
     }
     if (norm > settings.divergence_factor * reference) {
-      throw core::SolverError(fmt::format(
-          "fluid: Picard iterations diverge at t = {} (residuals: {})", t,
-          format_history(report.residuals)));
+      throw core::SolverError(
+          fmt::format("fluid: Picard iterations diverge at t = {} (residuals: {})", t,
+                      format_history(report.residuals)));
     }
     if (report.iterations >= settings.max_picard_iterations) break;
 
@@ -176,15 +182,16 @@ PicardReport FluidSolver::Impl::picard(const BossakCoefficients& coefficients, b
     report.solve_seconds += linear.solve_seconds;
     report.linear_reason = linear.reason;
     if (!linear.converged && linear.reason != "DIVERGED_ITS") {
-      throw core::SolverError(fmt::format(
-          "fluid: the linear solver failed at t = {} ({} after {} iterations; Picard "
-          "residuals: {})",
-          t, linear.reason, linear.iterations, format_history(report.residuals)));
+      throw core::SolverError(
+          fmt::format("fluid: the linear solver failed at t = {} ({} after {} iterations; Picard "
+                      "residuals: {})",
+                      t, linear.reason, linear.iterations, format_history(report.residuals)));
     }
     if (!linear.converged) {
-      core::warn("fluid: linear solver stopped at its iteration limit ({} iterations, residual "
-                 "{:.3e} of {:.3e}) at t = {}",
-                 linear.iterations, linear.final_residual, linear.initial_residual, t);
+      core::warn(
+          "fluid: linear solver stopped at its iteration limit ({} iterations, residual "
+          "{:.3e} of {:.3e}) at t = {}",
+          linear.iterations, linear.final_residual, linear.initial_residual, t);
     }
     if (anderson) {
       previous = unknowns;
@@ -231,12 +238,24 @@ FluidSolver::FluidSolver(const mesh::Mesh& mesh, FluidSettings settings,
 
 FluidSolver::~FluidSolver() = default;
 
-int FluidSolver::dimension() const { return impl_->dim; }
-const mesh::Mesh& FluidSolver::mesh() const { return impl_->mesh; }
-const FluidSettings& FluidSolver::settings() const { return impl_->settings; }
-double FluidSolver::time() const { return impl_->time; }
-void FluidSolver::set_time(double t) { impl_->time = t; }
-std::size_t FluidSolver::unknown_count() const { return impl_->unknowns.size(); }
+int FluidSolver::dimension() const {
+  return impl_->dim;
+}
+const mesh::Mesh& FluidSolver::mesh() const {
+  return impl_->mesh;
+}
+const FluidSettings& FluidSolver::settings() const {
+  return impl_->settings;
+}
+double FluidSolver::time() const {
+  return impl_->time;
+}
+void FluidSolver::set_time(double t) {
+  impl_->time = t;
+}
+std::size_t FluidSolver::unknown_count() const {
+  return impl_->unknowns.size();
+}
 
 void FluidSolver::set_initial_velocity(const VectorExpression& velocity) {
   Impl& s = *impl_;
@@ -349,7 +368,9 @@ double FluidSolver::pressure(mesh::Index node) const {
          impl_->unknowns[static_cast<std::size_t>(node) * impl_->block + impl_->dim];
 }
 
-std::span<const double> FluidSolver::unknowns() const { return impl_->unknowns; }
+std::span<const double> FluidSolver::unknowns() const {
+  return impl_->unknowns;
+}
 std::span<const double> FluidSolver::element_viscosities() const {
   return impl_->element_viscosity;
 }
@@ -368,27 +389,29 @@ Vec3 FluidSolver::boundary_force(std::string_view boundary) const {
 void FluidSolver::assemble_system(double dt) {
   Impl& s = *impl_;
   const bool steady = !(dt > 0.0);
-  const BossakCoefficients c = steady ? BossakCoefficients{}
-                                      : BossakCoefficients(s.settings.bossak, dt);
+  const BossakCoefficients c =
+      steady ? BossakCoefficients{} : BossakCoefficients(s.settings.bossak, dt);
   s.update_viscosities();
   s.update_projections();
   s.update_viscous_divergence();
   s.assemble(c, steady);
 }
 
-std::string FluidSolver::linear_solver_description() const { return impl_->solver->describe(); }
+std::string FluidSolver::linear_solver_description() const {
+  return impl_->solver->describe();
+}
 
 std::size_t FluidSolver::memory_bytes() const {
   const Impl& s = *impl_;
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  std::size_t total = bytes(s.matrix.values()) + bytes(s.pattern.row_offsets()) +
-                      bytes(s.pattern.columns());
-  total += bytes(s.unknowns) + bytes(s.acceleration) + bytes(s.subscales) +
-           bytes(s.old_subscales) + bytes(s.fluid_fraction) + bytes(s.fluid_fraction_rate) +
-           bytes(s.element_viscosity) + bytes(s.projections) + bytes(s.projection_load) +
-           bytes(s.stress_projection) + bytes(s.stress_load) + bytes(s.viscous_divergence) +
-           bytes(s.lumped_mass) + bytes(s.history) + bytes(s.body_force) + bytes(s.rhs) +
-           bytes(s.residual) + bytes(s.reactions) + bytes(s.increment) + bytes(s.constrained);
+  std::size_t total =
+      bytes(s.matrix.values()) + bytes(s.pattern.row_offsets()) + bytes(s.pattern.columns());
+  total += bytes(s.unknowns) + bytes(s.acceleration) + bytes(s.subscales) + bytes(s.old_subscales) +
+           bytes(s.fluid_fraction) + bytes(s.fluid_fraction_rate) + bytes(s.element_viscosity) +
+           bytes(s.projections) + bytes(s.projection_load) + bytes(s.stress_projection) +
+           bytes(s.stress_load) + bytes(s.viscous_divergence) + bytes(s.lumped_mass) +
+           bytes(s.history) + bytes(s.body_force) + bytes(s.rhs) + bytes(s.residual) +
+           bytes(s.reactions) + bytes(s.increment) + bytes(s.constrained);
   if (s.anderson) total += s.anderson->memory_bytes();
   total += static_cast<std::size_t>(s.partition.duplication() *
                                     static_cast<double>(s.mesh.element_count())) *

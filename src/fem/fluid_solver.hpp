@@ -22,14 +22,14 @@
 namespace riley::fem {
 
 struct PicardReport {
-  int iterations = 0;              // linear solves in this step
+  int iterations = 0;  // linear solves in this step
   bool converged = false;
-  std::vector<double> residuals;   // ‖R_i‖ (free unknowns) at each assembled iterate
-  int linear_iterations = 0;       // Krylov iterations, summed over the step
-  double assembly_seconds = 0.0;   // element loops, constraints, residual
-  double setup_seconds = 0.0;      // preconditioner set-up
-  double solve_seconds = 0.0;      // Krylov iterations
-  std::string linear_reason;       // PETSc's reason for the last linear solve
+  std::vector<double> residuals;  // ‖R_i‖ (free unknowns) at each assembled iterate
+  int linear_iterations = 0;      // Krylov iterations, summed over the step
+  double assembly_seconds = 0.0;  // element loops, constraints, residual
+  double setup_seconds = 0.0;     // preconditioner set-up
+  double solve_seconds = 0.0;     // Krylov iterations
+  std::string linear_reason;      // PETSc's reason for the last linear solve
 };
 
 class FluidSolver {
@@ -64,8 +64,8 @@ class FluidSolver {
   // One Bossak step from time() to time() + dt. The state is left unchanged when it throws.
   PicardReport advance(double dt);
 
-  Vec3 velocity(mesh::Index node) const;        // m/s (z = 0 in 2D)
-  double pressure(mesh::Index node) const;      // Pa
+  Vec3 velocity(mesh::Index node) const;    // m/s (z = 0 in 2D)
+  double pressure(mesh::Index node) const;  // Pa
   // Unknowns interleaved per node: Dim velocity components, then p/ρ.
   std::span<const double> unknowns() const;
   // Effective kinematic viscosity of each element at the last assembly (m²/s).

@@ -72,7 +72,7 @@ struct FluidSolver::Impl {
   // Projected viscous stress 2ν∇ˢu per node (dim² values, row-major) and its loads; and its
   // divergence per element (dim values).
   std::vector<double> stress_projection, stress_load, viscous_divergence;
-  std::vector<double> lumped_mass;               // ∫ N^a per node
+  std::vector<double> lumped_mass;  // ∫ N^a per node
 
   // Per-step work arrays.
   std::vector<double> history;     // g^n per node (dim)
@@ -101,9 +101,9 @@ struct FluidSolver::Impl {
   void compute_lumped_mass();
 
   // ---- fluid_constraints.cpp ----
-  void build_constraints();                   // once, in the constructor
-  void set_dirichlet_values(double t);        // writes u_D(t) into `unknowns`
-  void add_traction_loads(double t);          // adds ∫ t_N·v to `rhs`
+  void build_constraints();             // once, in the constructor
+  void set_dirichlet_values(double t);  // writes u_D(t) into `unknowns`
+  void add_traction_loads(double t);    // adds ∫ t_N·v to `rhs`
   // Turns the assembled system and `residual` into the constrained one (rows replaced).
   void apply_constraints();
 

@@ -33,8 +33,8 @@ L2Projection::L2Projection(const mesh::Mesh& mesh, ProjectionMass mass)
   }
 }
 
-int L2Projection::project(std::span<const double> load, std::span<double> values,
-                          int components, double relative_tolerance) const {
+int L2Projection::project(std::span<const double> load, std::span<double> values, int components,
+                          double relative_tolerance) const {
   const std::size_t nodes = lumped_.size();
   if (mass_ == ProjectionMass::lumped) {
     for (std::size_t node = 0; node < nodes; ++node) {

@@ -87,16 +87,15 @@ LinearSolver::LinearSolver(const BlockPattern& pattern, const std::string& optio
   prefix_ = "riley" + std::to_string(solver_counter.fetch_add(1)) + "_";
   for (const auto& [name, value] : parse_petsc_options(options)) {
     const std::string prefixed = "-" + prefix_ + name.substr(1);
-    check_petsc(PetscOptionsSetValue(nullptr, prefixed.c_str(), value.empty() ? nullptr
-                                                                               : value.c_str()),
-                "PetscOptionsSetValue " + name);
+    check_petsc(
+        PetscOptionsSetValue(nullptr, prefixed.c_str(), value.empty() ? nullptr : value.c_str()),
+        "PetscOptionsSetValue " + name);
   }
   const PetscInt n = pattern.row_count();
   check_petsc(KSPCreate(PETSC_COMM_SELF, &impl_->ksp), "KSPCreate");
   check_petsc(KSPSetOptionsPrefix(impl_->ksp, prefix_.c_str()), "KSPSetOptionsPrefix");
   check_petsc(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, n, nullptr, &impl_->rhs), "VecCreate");
-  check_petsc(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, n, nullptr, &impl_->solution),
-              "VecCreate");
+  check_petsc(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, n, nullptr, &impl_->solution), "VecCreate");
   // Fields for PCFIELDSPLIT: velocity components and pressure, interleaved per node.
   const int block = pattern.block();
   std::vector<PetscInt> u, p;
@@ -132,9 +131,9 @@ void LinearSolver::set_matrix(BlockCsrMatrix& matrix) {
   PC pc = nullptr;
   check_petsc(KSPGetPC(impl_->ksp, &pc), "KSPGetPC");
   PetscBool is_fieldsplit = PETSC_FALSE;
-  check_petsc(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(pc), PCFIELDSPLIT,
-                                     &is_fieldsplit),
-              "PetscObjectTypeCompare");
+  check_petsc(
+      PetscObjectTypeCompare(reinterpret_cast<PetscObject>(pc), PCFIELDSPLIT, &is_fieldsplit),
+      "PetscObjectTypeCompare");
   if (is_fieldsplit) {
     check_petsc(PCFieldSplitSetIS(pc, "u", impl_->velocity_dofs), "PCFieldSplitSetIS u");
     check_petsc(PCFieldSplitSetIS(pc, "p", impl_->pressure_dofs), "PCFieldSplitSetIS p");

@@ -26,9 +26,9 @@ struct LinearSolveReport {
   double initial_residual = 0.0;  // ‖b‖ (preconditioned or not, as PETSc monitors it)
   double final_residual = 0.0;
   bool converged = false;
-  std::string reason;           // PETSc's KSPConvergedReason name
-  double setup_seconds = 0.0;   // preconditioner set-up
-  double solve_seconds = 0.0;   // Krylov iterations
+  std::string reason;          // PETSc's KSPConvergedReason name
+  double setup_seconds = 0.0;  // preconditioner set-up
+  double solve_seconds = 0.0;  // Krylov iterations
 };
 
 class LinearSolver {

@@ -53,14 +53,14 @@ template <int Dim>
 struct ElementFields {
   using NodalVectors = Eigen::Matrix<double, Dim, Dim + 1>;
   using NodalScalars = Eigen::Matrix<double, 1, Dim + 1>;
-  NodalVectors convection = NodalVectors::Zero();   // a: the previous Picard iterate
-  NodalVectors history = NodalVectors::Zero();      // g^n of the Bossak scheme (0: steady)
-  NodalVectors body_force = NodalVectors::Zero();   // f at t^{n+1} (m/s²)
-  NodalScalars fluid_fraction = NodalScalars::Ones();  // α_f
-  double fluid_fraction_rate = 0.0;                  // ∂α_f/∂t on the element (1/s)
+  NodalVectors convection = NodalVectors::Zero();           // a: the previous Picard iterate
+  NodalVectors history = NodalVectors::Zero();              // g^n of the Bossak scheme (0: steady)
+  NodalVectors body_force = NodalVectors::Zero();           // f at t^{n+1} (m/s²)
+  NodalScalars fluid_fraction = NodalScalars::Ones();       // α_f
+  double fluid_fraction_rate = 0.0;                         // ∂α_f/∂t on the element (1/s)
   NodalVectors momentum_projection = NodalVectors::Zero();  // π_mom (OSS)
   NodalScalars mass_projection = NodalScalars::Zero();      // π_mass (OSS)
-  double viscosity = 0.0;                           // ν (effective, element constant) (m²/s)
+  double viscosity = 0.0;  // ν (effective, element constant) (m²/s)
   // ∇·(2ν∇ˢu) reconstructed from the projected viscous stress (constant on the element), the
   // viscous term P1 residuals lack; zero when the reconstruction is off.
   Eigen::Matrix<double, Dim, 1> viscous_divergence = Eigen::Matrix<double, Dim, 1>::Zero();
@@ -118,16 +118,16 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
   // ---- quadrature moments --------------------------------------------------------------
   Eigen::Matrix<double, n, n> galerkin_conv = Eigen::Matrix<double, n, n>::Zero();  // ∫N^a a·∇N^b
   Eigen::Matrix<double, n, n> stab_vv = Eigen::Matrix<double, n, n>::Zero();  // τ₁ terms, v-v
-  Eigen::Matrix<double, n, n> dyn_vv = Eigen::Matrix<double, n, n>::Zero();   // dynamic (∂ũ/∂t, v)
-  Nodal tau_conv = Nodal::Zero();     // Σ w τ₁ a·∇N^a
-  Nodal tau_alpha_op = Nodal::Zero(); // Σ w τ₁ α (m_stab N^b + a·∇N^b)
-  Nodal tau2_shape = Nodal::Zero();   // Σ w τ₂ N^b
-  Nodal kappa_shape = Nodal::Zero();  // Σ w κ N^a (dynamic)
-  double tau_alpha = 0.0;             // Σ w τ₁ α
-  double tau2_alpha = 0.0;            // Σ w τ₂ α
+  Eigen::Matrix<double, n, n> dyn_vv = Eigen::Matrix<double, n, n>::Zero();  // dynamic (∂ũ/∂t, v)
+  Nodal tau_conv = Nodal::Zero();                                            // Σ w τ₁ a·∇N^a
+  Nodal tau_alpha_op = Nodal::Zero();  // Σ w τ₁ α (m_stab N^b + a·∇N^b)
+  Nodal tau2_shape = Nodal::Zero();    // Σ w τ₂ N^b
+  Nodal kappa_shape = Nodal::Zero();   // Σ w κ N^a (dynamic)
+  double tau_alpha = 0.0;              // Σ w τ₁ α
+  double tau2_alpha = 0.0;             // Σ w τ₂ α
   Eigen::Matrix<double, Dim, n> rhs_tau_conv = Eigen::Matrix<double, Dim, n>::Zero();
-  Vec rhs_tau_alpha = Vec::Zero();    // Σ w τ₁ α ρ_u
-  double rhs_tau2 = 0.0;              // Σ w τ₂ ρ_p
+  Vec rhs_tau_alpha = Vec::Zero();  // Σ w τ₁ α ρ_u
+  double rhs_tau2 = 0.0;            // Σ w τ₂ ρ_p
   Eigen::Matrix<double, Dim, n> rhs_dynamic = Eigen::Matrix<double, Dim, n>::Zero();
 
   const auto rule = degree2_rule<Dim>();
@@ -191,8 +191,8 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
       const double gab = G.col(a).dot(G.col(b));
       // Same-component velocity coupling: mass, convection, viscosity (∇N^a·∇N^b part),
       // τ₁ streamline term, dynamic-subscale term.
-      const double diagonal = m * mass + galerkin_conv(a, b) + nu * V * gab + stab_vv(a, b) -
-                              dyn_vv(a, b);
+      const double diagonal =
+          m * mass + galerkin_conv(a, b) + nu * V * gab + stab_vv(a, b) - dyn_vv(a, b);
       for (int i = 0; i < Dim; ++i) {
         double* row = &out.matrix(a * B + i, b * B);
         for (int j = 0; j < Dim; ++j) {
@@ -220,8 +220,8 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
   for (int a = 0; a < n; ++a) {
     const Vec galerkin = mass_scale * (fg_sum + fg.col(a));  // Σ_c M_ac (f + g)_c
     for (int i = 0; i < Dim; ++i) {
-      out.rhs(a * B + i) = galerkin(i) + rhs_tau_conv(i, a) + G(i, a) * rhs_tau2 +
-                           rhs_dynamic(i, a);
+      out.rhs(a * B + i) =
+          galerkin(i) + rhs_tau_conv(i, a) + G(i, a) * rhs_tau2 + rhs_dynamic(i, a);
     }
     out.rhs(a * B + P) = -mean_scale * dalpha_dt + G.col(a).dot(rhs_tau_alpha);
   }

@@ -7,9 +7,12 @@ namespace riley::fem {
 
 std::string_view to_string(RheologyModel model) {
   switch (model) {
-    case RheologyModel::newtonian: return "newtonian";
-    case RheologyModel::power_law: return "power_law";
-    case RheologyModel::herschel_bulkley: return "herschel_bulkley";
+    case RheologyModel::newtonian:
+      return "newtonian";
+    case RheologyModel::power_law:
+      return "power_law";
+    case RheologyModel::herschel_bulkley:
+      return "herschel_bulkley";
   }
   return "?";
 }

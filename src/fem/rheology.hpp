@@ -19,11 +19,11 @@ std::string_view to_string(RheologyModel model);
 
 struct Rheology {
   RheologyModel model = RheologyModel::newtonian;
-  double density = 1.0;          // ρ (kg/m³)
-  double viscosity = 0.0;        // ν for newtonian (m²/s)
-  double consistency = 0.0;      // K (Pa·sⁿ)
-  double flow_index = 1.0;       // n
-  double yield_stress = 0.0;     // τ₀ (Pa), herschel_bulkley
+  double density = 1.0;               // ρ (kg/m³)
+  double viscosity = 0.0;             // ν for newtonian (m²/s)
+  double consistency = 0.0;           // K (Pa·sⁿ)
+  double flow_index = 1.0;            // n
+  double yield_stress = 0.0;          // τ₀ (Pa), herschel_bulkley
   double regularization_rate = 1e-3;  // γ̇₀ (1/s)
 
   // ν_eff for the shear rate γ̇ (1/s).

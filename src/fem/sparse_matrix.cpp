@@ -1,5 +1,5 @@
-#include "fem/parallel.hpp"
 #include "fem/sparse_matrix.hpp"
+#include "fem/parallel.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -61,7 +61,8 @@ ElementPositions::ElementPositions(const BlockPattern& pattern, std::span<const 
       }
     }
   }
-  if (missing) throw std::logic_error("ElementPositions: an element's node pair is not in the graph");
+  if (missing)
+    throw std::logic_error("ElementPositions: an element's node pair is not in the graph");
 }
 
 void BlockCsrMatrix::set_zero() {

@@ -6,9 +6,8 @@
 
 namespace riley::flows {
 
-void FlowField::sample_block(std::size_t count, const double* x, const double* y,
-                             const double* z, double t, const FlowNeeds& needs,
-                             FlowBlock& out) const {
+void FlowField::sample_block(std::size_t count, const double* x, const double* y, const double* z,
+                             double t, const FlowNeeds& needs, FlowBlock& out) const {
   if (count > FlowBlock::capacity) {
     throw std::length_error("FlowField::sample_block: more points than FlowBlock::capacity");
   }

@@ -20,9 +20,8 @@ struct Term {
 // both sources, i.e. it is not an extraction artefact (see docs/verification/history.md).
 constexpr std::array<Term, 1> kI1m1{{{1.046347992, 1.581186674}}};
 constexpr std::array<Term, 2> kI1m2{{{0.566192817, 0.717656182}, {0.864298391, 8.925153279}}};
-constexpr std::array<Term, 3> kI1m3{{{0.440072204, 0.482318894},
-                                     {0.538287204, 3.324763126},
-                                     {0.807797346, 38.928376132}}};
+constexpr std::array<Term, 3> kI1m3{
+    {{0.440072204, 0.482318894}, {0.538287204, 3.324763126}, {0.807797346, 38.928376132}}};
 constexpr std::array<Term, 4> kI1m4{{{0.374397988, 0.365083559},
                                      {0.421322343, 1.820334739},
                                      {0.517872275, 11.809488351},
@@ -76,11 +75,9 @@ constexpr std::array<Term, 10> kI1m10{{{0.2520642358, 0.1878604572},
 // Thesis Appendix F, Table F.2: a_i and t̃_i minimizing the I_2t cost (Eq. 3.45), m = 1 … 10.
 // (The author's implementation, "TNorm" set, agrees to the 10 printed digits for m = 2 … 10.)
 constexpr std::array<Term, 1> kI2tm1{{{0.9384724434, 1.4300340551}}};
-constexpr std::array<Term, 2> kI2tm2{{{0.5470597552, 0.6666835275},
-                                      {0.8449767491, 8.3424872407}}};
-constexpr std::array<Term, 3> kI2tm3{{{0.430797005, 0.4521461414},
-                                      {0.5319402016, 3.0597097311},
-                                      {0.8046471493, 36.769402335}}};
+constexpr std::array<Term, 2> kI2tm2{{{0.5470597552, 0.6666835275}, {0.8449767491, 8.3424872407}}};
+constexpr std::array<Term, 3> kI2tm3{
+    {{0.430797005, 0.4521461414}, {0.5319402016, 3.0597097311}, {0.8046471493, 36.769402335}}};
 constexpr std::array<Term, 4> kI2tm4{{{0.3714051613, 0.3505056162},
                                       {0.4221306386, 1.7525741335},
                                       {0.5248827638, 11.6528756138},
@@ -159,33 +156,55 @@ KernelTable make_table(std::string_view name, const std::array<Term, N>& terms) 
 
 KernelTable i1_table(int m) {
   switch (m) {
-    case 1: return make_table("I1", kI1m1);
-    case 2: return make_table("I1", kI1m2);
-    case 3: return make_table("I1", kI1m3);
-    case 4: return make_table("I1", kI1m4);
-    case 5: return make_table("I1", kI1m5);
-    case 6: return make_table("I1", kI1m6);
-    case 7: return make_table("I1", kI1m7);
-    case 8: return make_table("I1", kI1m8);
-    case 9: return make_table("I1", kI1m9);
-    case 10: return make_table("I1", kI1m10);
-    default: throw std::invalid_argument("kernel table \"I1\" has m = 1 … 10 exponentials");
+    case 1:
+      return make_table("I1", kI1m1);
+    case 2:
+      return make_table("I1", kI1m2);
+    case 3:
+      return make_table("I1", kI1m3);
+    case 4:
+      return make_table("I1", kI1m4);
+    case 5:
+      return make_table("I1", kI1m5);
+    case 6:
+      return make_table("I1", kI1m6);
+    case 7:
+      return make_table("I1", kI1m7);
+    case 8:
+      return make_table("I1", kI1m8);
+    case 9:
+      return make_table("I1", kI1m9);
+    case 10:
+      return make_table("I1", kI1m10);
+    default:
+      throw std::invalid_argument("kernel table \"I1\" has m = 1 … 10 exponentials");
   }
 }
 
 KernelTable i2t_table(int m) {
   switch (m) {
-    case 1: return make_table("I2t", kI2tm1);
-    case 2: return make_table("I2t", kI2tm2);
-    case 3: return make_table("I2t", kI2tm3);
-    case 4: return make_table("I2t", kI2tm4);
-    case 5: return make_table("I2t", kI2tm5);
-    case 6: return make_table("I2t", kI2tm6);
-    case 7: return make_table("I2t", kI2tm7);
-    case 8: return make_table("I2t", kI2tm8);
-    case 9: return make_table("I2t", kI2tm9);
-    case 10: return make_table("I2t", kI2tm10);
-    default: throw std::invalid_argument("kernel table \"I2t\" has m = 1 … 10 exponentials");
+    case 1:
+      return make_table("I2t", kI2tm1);
+    case 2:
+      return make_table("I2t", kI2tm2);
+    case 3:
+      return make_table("I2t", kI2tm3);
+    case 4:
+      return make_table("I2t", kI2tm4);
+    case 5:
+      return make_table("I2t", kI2tm5);
+    case 6:
+      return make_table("I2t", kI2tm6);
+    case 7:
+      return make_table("I2t", kI2tm7);
+    case 8:
+      return make_table("I2t", kI2tm8);
+    case 9:
+      return make_table("I2t", kI2tm9);
+    case 10:
+      return make_table("I2t", kI2tm10);
+    default:
+      throw std::invalid_argument("kernel table \"I2t\" has m = 1 … 10 exponentials");
   }
 }
 
@@ -193,7 +212,8 @@ KernelTable i2t_table(int m) {
 
 std::vector<std::string> kernel_table_names() {
   std::vector<std::string> names{"I1", "I2t", "van_hinsberg_2011"};
-  for (std::string& name : shipped_kernel_table_names()) names.push_back(std::move(name));  // kernel_fit/
+  for (std::string& name : shipped_kernel_table_names())
+    names.push_back(std::move(name));  // kernel_fit/
   return names;
 }
 
@@ -210,7 +230,8 @@ KernelTable kernel_table(std::string_view name, int exponentials) {
     }
     return make_table(name, kVanHinsberg2011);
   }
-  if (is_shipped_kernel_table(name)) return shipped_kernel_table(name, exponentials);  // kernel_fit/
+  if (is_shipped_kernel_table(name))
+    return shipped_kernel_table(name, exponentials);  // kernel_fit/
   throw std::invalid_argument("unknown kernel table \"" + std::string(name) +
                               "\" (known: I1, I2t, van_hinsberg_2011, riley_I1, riley_I2t)");
 }

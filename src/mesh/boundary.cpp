@@ -64,7 +64,8 @@ std::vector<Index> match_exterior_faces(const Mesh& mesh, std::span<const Index>
   const std::size_t count = faces.size() / static_cast<std::size_t>(d);
   for (std::size_t i = 0; i < count; ++i) {
     const FaceKey key = make_key(faces.subspan(i * d, static_cast<std::size_t>(d)));
-    const auto it = std::lower_bound(exterior.begin(), exterior.end(), std::make_pair(key, Index{-1}));
+    const auto it =
+        std::lower_bound(exterior.begin(), exterior.end(), std::make_pair(key, Index{-1}));
     if (it != exterior.end() && it->first == key) {
       matched.push_back(it->second);
     } else {

@@ -21,7 +21,8 @@ struct Grid {
   std::array<int, 3> cells;
   int dimension;
   Index node(int i, int j, int k) const {
-    return static_cast<Index>((static_cast<long long>(k) * (cells[1] + 1) + j) * (cells[0] + 1) + i);
+    return static_cast<Index>((static_cast<long long>(k) * (cells[1] + 1) + j) * (cells[0] + 1) +
+                              i);
   }
   Index corner(int i, int j, int k, int c) const {
     return node(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
@@ -80,11 +81,14 @@ void add_boundary_faces(const Grid& g, MeshInput& input) {
 MeshInput box_mesh_input(const BoxSpec& spec) {
   const int d = dimension_of(spec.split);
   for (int c = 0; c < d; ++c) {
-    if (spec.cells[c] < 1) throw core::InputError("box mesh", "every direction needs at least one cell");
-    if (!(spec.upper[c] > spec.lower[c])) throw core::InputError("box mesh", "upper corner must exceed lower corner");
+    if (spec.cells[c] < 1)
+      throw core::InputError("box mesh", "every direction needs at least one cell");
+    if (!(spec.upper[c] > spec.lower[c]))
+      throw core::InputError("box mesh", "upper corner must exceed lower corner");
   }
   if (spec.jitter < 0.0 || spec.jitter >= 0.5) {
-    throw core::InputError("box mesh", fmt::format("jitter must be in [0, 0.5), found {}", spec.jitter));
+    throw core::InputError("box mesh",
+                           fmt::format("jitter must be in [0, 0.5), found {}", spec.jitter));
   }
   Grid g{{spec.cells[0], spec.cells[1], d == 3 ? spec.cells[2] : 0}, d};
   MeshInput input;
@@ -92,18 +96,21 @@ MeshInput box_mesh_input(const BoxSpec& spec) {
   input.source = "box mesh";
 
   const int nk = d == 3 ? g.cells[2] : 0;
-  const Vec3 h((spec.upper.x() - spec.lower.x()) / g.cells[0], (spec.upper.y() - spec.lower.y()) / g.cells[1],
+  const Vec3 h((spec.upper.x() - spec.lower.x()) / g.cells[0],
+               (spec.upper.y() - spec.lower.y()) / g.cells[1],
                d == 3 ? (spec.upper.z() - spec.lower.z()) / g.cells[2] : 0.0);
   std::mt19937_64 random(spec.seed);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   for (int k = 0; k <= nk; ++k) {
     for (int j = 0; j <= g.cells[1]; ++j) {
       for (int i = 0; i <= g.cells[0]; ++i) {
-        Vec3 x(spec.lower.x() + i * h.x(), spec.lower.y() + j * h.y(), d == 3 ? spec.lower.z() + k * h.z() : 0.0);
+        Vec3 x(spec.lower.x() + i * h.x(), spec.lower.y() + j * h.y(),
+               d == 3 ? spec.lower.z() + k * h.z() : 0.0);
         if (i == g.cells[0]) x.x() = spec.upper.x();  // exact upper sides
         if (j == g.cells[1]) x.y() = spec.upper.y();
         if (d == 3 && k == nk) x.z() = spec.upper.z();
-        const bool interior = i > 0 && i < g.cells[0] && j > 0 && j < g.cells[1] && (d == 2 || (k > 0 && k < nk));
+        const bool interior =
+            i > 0 && i < g.cells[0] && j > 0 && j < g.cells[1] && (d == 2 || (k > 0 && k < nk));
         if (spec.jitter > 0.0 && interior) {
           for (int c = 0; c < d; ++c) x[c] += spec.jitter * h[c] * uniform(random);
         }
@@ -112,11 +119,14 @@ MeshInput box_mesh_input(const BoxSpec& spec) {
     }
   }
 
-  auto add = [&](std::initializer_list<Index> nodes) { input.elements.insert(input.elements.end(), nodes); };
+  auto add = [&](std::initializer_list<Index> nodes) {
+    input.elements.insert(input.elements.end(), nodes);
+  };
   if (d == 2) {
     for (int j = 0; j < g.cells[1]; ++j) {
       for (int i = 0; i < g.cells[0]; ++i) {
-        const Index a = g.node(i, j, 0), b = g.node(i + 1, j, 0), c = g.node(i + 1, j + 1, 0), e = g.node(i, j + 1, 0);
+        const Index a = g.node(i, j, 0), b = g.node(i + 1, j, 0), c = g.node(i + 1, j + 1, 0),
+                    e = g.node(i, j + 1, 0);
         const bool flip = spec.split == BoxSplit::alternating_diagonal && (i + j) % 2 == 1;
         if (flip) {
           add({a, b, e});
@@ -133,10 +143,12 @@ MeshInput box_mesh_input(const BoxSpec& spec) {
         for (int i = 0; i < g.cells[0]; ++i) {
           if (spec.split == BoxSplit::kuhn_six) {
             for (const auto& t : kuhn) {
-              add({g.corner(i, j, k, t[0]), g.corner(i, j, k, t[1]), g.corner(i, j, k, t[2]), g.corner(i, j, k, t[3])});
+              add({g.corner(i, j, k, t[0]), g.corner(i, j, k, t[1]), g.corner(i, j, k, t[2]),
+                   g.corner(i, j, k, t[3])});
             }
           } else {
-            const int mirror = spec.split == BoxSplit::five_alternating && (i + j + k) % 2 == 1 ? 1 : 0;
+            const int mirror =
+                spec.split == BoxSplit::five_alternating && (i + j + k) % 2 == 1 ? 1 : 0;
             for (const auto& t : five) {
               add({g.corner(i, j, k, t[0] ^ mirror), g.corner(i, j, k, t[1] ^ mirror),
                    g.corner(i, j, k, t[2] ^ mirror), g.corner(i, j, k, t[3] ^ mirror)});
@@ -151,12 +163,14 @@ MeshInput box_mesh_input(const BoxSpec& spec) {
   const int per_element = d + 1;
   const auto element_count = static_cast<Index>(input.elements.size() / per_element);
   auto x = [&](Index n) {
-    return Vec3(input.coordinates[3 * n], input.coordinates[3 * n + 1], input.coordinates[3 * n + 2]);
+    return Vec3(input.coordinates[3 * n], input.coordinates[3 * n + 1],
+                input.coordinates[3 * n + 2]);
   };
   for (Index e = 0; e < element_count; ++e) {
     Index* nodes = input.elements.data() + static_cast<std::size_t>(e) * per_element;
-    const double volume = d == 2 ? signed_triangle_area(x(nodes[0]), x(nodes[1]), x(nodes[2]))
-                                 : signed_tetrahedron_volume(x(nodes[0]), x(nodes[1]), x(nodes[2]), x(nodes[3]));
+    const double volume =
+        d == 2 ? signed_triangle_area(x(nodes[0]), x(nodes[1]), x(nodes[2]))
+               : signed_tetrahedron_volume(x(nodes[0]), x(nodes[1]), x(nodes[2]), x(nodes[3]));
     if (volume < 0.0) std::swap(nodes[1], nodes[2]);
   }
 

@@ -20,26 +20,34 @@ using core::InputError;
 // needed to skip the types Riley does not use in binary files.
 int nodes_of_element_type(long long type) {
   static const std::map<long long, int> counts = {
-      {1, 2},   {2, 3},   {3, 4},   {4, 4},   {5, 8},   {6, 6},   {7, 5},   {8, 3},
-      {9, 6},   {10, 9},  {11, 10}, {12, 27}, {13, 18}, {14, 14}, {15, 1},  {16, 8},
-      {17, 20}, {18, 15}, {19, 13}, {20, 9},  {21, 10}, {22, 12}, {23, 15}, {24, 15},
-      {25, 21}, {26, 4},  {27, 5},  {28, 6},  {29, 20}, {30, 35}, {31, 56}, {92, 64},
-      {93, 125}};
+      {1, 2},   {2, 3},   {3, 4},   {4, 4},   {5, 8},   {6, 6},   {7, 5},   {8, 3},   {9, 6},
+      {10, 9},  {11, 10}, {12, 27}, {13, 18}, {14, 14}, {15, 1},  {16, 8},  {17, 20}, {18, 15},
+      {19, 13}, {20, 9},  {21, 10}, {22, 12}, {23, 15}, {24, 15}, {25, 21}, {26, 4},  {27, 5},
+      {28, 6},  {29, 20}, {30, 35}, {31, 56}, {92, 64}, {93, 125}};
   const auto it = counts.find(type);
   return it == counts.end() ? -1 : it->second;
 }
 
 std::string element_type_name(long long type) {
   switch (type) {
-    case 1: return "2-node line";
-    case 2: return "3-node triangle";
-    case 3: return "4-node quadrangle";
-    case 4: return "4-node tetrahedron";
-    case 5: return "8-node hexahedron";
-    case 6: return "6-node prism";
-    case 7: return "5-node pyramid";
-    case 15: return "1-node point";
-    default: return fmt::format("gmsh element type {}", type);
+    case 1:
+      return "2-node line";
+    case 2:
+      return "3-node triangle";
+    case 3:
+      return "4-node quadrangle";
+    case 4:
+      return "4-node tetrahedron";
+    case 5:
+      return "8-node hexahedron";
+    case 6:
+      return "6-node prism";
+    case 7:
+      return "5-node pyramid";
+    case 15:
+      return "1-node point";
+    default:
+      return fmt::format("gmsh element type {}", type);
   }
 }
 
@@ -52,7 +60,7 @@ struct ElementBlock {
 };
 
 struct MshContents {
-  std::map<std::pair<int, int>, std::string> physical_names;            // (dim, tag) → name
+  std::map<std::pair<int, int>, std::string> physical_names;             // (dim, tag) → name
   std::map<std::pair<int, int>, std::vector<int>> entity_physical_tags;  // (dim, entity) → tags
   bool has_entities = false;
   bool has_nodes = false;
@@ -70,21 +78,26 @@ void read_mesh_format(MshCursor& in) {
   const long long file_type = in.read_int("the file type");
   const long long data_size = in.read_int("the data size");
   if (version != "4.1") {
-    const std::string how = "Riley reads MSH 4.1 only: convert with `gmsh FILE.msh -save -format msh41 -o NEW.msh` "
-                            "or set Mesh.MshFileVersion = 4.1 before meshing";
-    if (version.rfind("2.", 0) == 0 || version.rfind("4.0", 0) == 0 || version.rfind("3.", 0) == 0) {
+    const std::string how =
+        "Riley reads MSH 4.1 only: convert with `gmsh FILE.msh -save -format msh41 -o NEW.msh` "
+        "or set Mesh.MshFileVersion = 4.1 before meshing";
+    if (version.rfind("2.", 0) == 0 || version.rfind("4.0", 0) == 0 ||
+        version.rfind("3.", 0) == 0) {
       in.fail(fmt::format("MSH format version {} is not supported. {}", version, how));
     }
     in.fail(fmt::format("unknown MSH format version '{}'. {}", version, how));
   }
-  if (file_type != 0 && file_type != 1) in.fail(fmt::format("file type must be 0 (ASCII) or 1 (binary), found {}", file_type));
-  if (data_size != 8) in.fail(fmt::format("data size must be 8 (sizeof(size_t)), found {}", data_size));
+  if (file_type != 0 && file_type != 1)
+    in.fail(fmt::format("file type must be 0 (ASCII) or 1 (binary), found {}", file_type));
+  if (data_size != 8)
+    in.fail(fmt::format("data size must be 8 (sizeof(size_t)), found {}", data_size));
   if (file_type == 1) {
     in.skip_newline();
     in.set_binary(true);
     in.set_section("MeshFormat");
     const long long one = in.read_int("the endianness marker");
-    if (one != 1) in.fail("this binary mesh was written with another byte order (endianness marker is not 1)");
+    if (one != 1)
+      in.fail("this binary mesh was written with another byte order (endianness marker is not 1)");
   }
   in.expect_end("MeshFormat");
 }
@@ -149,10 +162,12 @@ void read_nodes(MshCursor& in, MshContents& msh) {
         for (int p = 0; p < entity_dimension; ++p) in.read_double("a parametric coordinate");
       }
     }
-    if (msh.node_tags.size() != first + static_cast<std::size_t>(count)) in.fail("inconsistent node block");
+    if (msh.node_tags.size() != first + static_cast<std::size_t>(count))
+      in.fail("inconsistent node block");
   }
   if (static_cast<long long>(msh.node_tags.size()) != total) {
-    in.fail(fmt::format("the $Nodes header announces {} nodes, the blocks hold {}", total, msh.node_tags.size()));
+    in.fail(fmt::format("the $Nodes header announces {} nodes, the blocks hold {}", total,
+                        msh.node_tags.size()));
   }
   in.expect_end("Nodes");
 }
@@ -175,7 +190,8 @@ void read_elements(MshCursor& in, MshContents& msh) {
     block.node_tags.reserve(static_cast<std::size_t>(count) * nodes);
     for (long long i = 0; i < count; ++i) {
       block.element_tags.push_back(in.read_size("an element tag"));
-      for (int k = 0; k < nodes; ++k) block.node_tags.push_back(in.read_size("an element node tag"));
+      for (int k = 0; k < nodes; ++k)
+        block.node_tags.push_back(in.read_size("an element node tag"));
     }
     msh.blocks.push_back(std::move(block));
   }
@@ -191,7 +207,8 @@ MshContents parse_msh(std::string_view bytes, const std::string& file) {
     in.set_binary(false);
     const std::string_view header = in.token("a section header");
     in.set_binary(binary);
-    if (header.empty() || header[0] != '$') in.fail(fmt::format("expected a section header ($Name), found '{}'", header.substr(0, 40)));
+    if (header.empty() || header[0] != '$')
+      in.fail(fmt::format("expected a section header ($Name), found '{}'", header.substr(0, 40)));
     const std::string section(header.substr(1));
     in.set_section(section);
     if (binary) in.skip_newline();
@@ -205,7 +222,8 @@ MshContents parse_msh(std::string_view bytes, const std::string& file) {
       read_elements(in, msh);
     } else {
       if (section == "PartitionedEntities") {
-        core::warn("{}: partitioned mesh: physical groups of partitioned entities are not read", file);
+        core::warn("{}: partitioned mesh: physical groups of partitioned entities are not read",
+                   file);
       }
       in.skip_section(section);
     }
@@ -257,7 +275,8 @@ MeshInput assemble_input(const MshContents& msh, const std::string& file) {
     has_triangles = has_triangles || (b.type == 2 && !b.element_tags.empty());
   }
   if (!has_tetrahedra && !has_triangles) {
-    throw InputError(file, "no volume elements: the mesh has neither tetrahedra (3D) nor triangles (2D)");
+    throw InputError(file,
+                     "no volume elements: the mesh has neither tetrahedra (3D) nor triangles (2D)");
   }
   input.dimension = has_tetrahedra ? 3 : 2;
   const long long volume_type = input.dimension == 3 ? 4 : 2;
@@ -284,26 +303,30 @@ MeshInput assemble_input(const MshContents& msh, const std::string& file) {
     const std::size_t count = b.element_tags.size();
     const auto physical = msh.entity_physical_tags.find({b.entity_dimension, b.entity_tag});
     const std::vector<int> no_tags;
-    const std::vector<int>& tags = physical != msh.entity_physical_tags.end() ? physical->second : no_tags;
+    const std::vector<int>& tags =
+        physical != msh.entity_physical_tags.end() ? physical->second : no_tags;
     if (b.type == volume_type) {
       const auto first_element = static_cast<Index>(input.elements.size() / volume_nodes);
       for (std::size_t i = 0; i < count; ++i) {
         input.element_tags.push_back(b.element_tags[i]);
         for (int k = 0; k < volume_nodes; ++k) {
-          input.elements.push_back(node_index(b.node_tags[i * volume_nodes + k], b.element_tags[i]));
+          input.elements.push_back(
+              node_index(b.node_tags[i * volume_nodes + k], b.element_tags[i]));
         }
       }
       for (const int tag : tags) {
         auto [it, inserted] = region_of_tag.try_emplace(tag, input.regions.size());
         if (inserted) input.regions.push_back({group_name(msh, input.dimension, tag), tag, {}, {}});
         std::vector<Index>& members = input.regions[it->second].elements;
-        for (std::size_t i = 0; i < count; ++i) members.push_back(first_element + static_cast<Index>(i));
+        for (std::size_t i = 0; i < count; ++i)
+          members.push_back(first_element + static_cast<Index>(i));
       }
     } else if (b.type == face_type) {
       // Faces only matter as members of physical groups (named boundaries).
       for (const int tag : tags) {
         auto [it, inserted] = boundary_of_tag.try_emplace(tag, input.boundaries.size());
-        if (inserted) input.boundaries.push_back({group_name(msh, input.dimension - 1, tag), tag, {}, {}});
+        if (inserted)
+          input.boundaries.push_back({group_name(msh, input.dimension - 1, tag), tag, {}, {}});
         std::vector<Index>& faces = input.boundaries[it->second].faces;
         for (std::size_t i = 0; i < count; ++i) {
           for (int k = 0; k < face_nodes; ++k) {
@@ -320,7 +343,8 @@ MeshInput assemble_input(const MshContents& msh, const std::string& file) {
     for (const auto& [type, n] : ignored) {
       list += fmt::format("{}{} × {}", list.empty() ? "" : ", ", n, element_type_name(type));
     }
-    core::warn("{}: ignored elements Riley does not use in a {}D mesh: {}", file, input.dimension, list);
+    core::warn("{}: ignored elements Riley does not use in a {}D mesh: {}", file, input.dimension,
+               list);
   }
   return input;
 }

@@ -18,12 +18,12 @@ enum class MshEncoding { ascii, binary };
 struct GmshJob {
   std::filesystem::path geo_file;
   std::filesystem::path msh_file;
-  int dimension = 3;                              // -2 or -3
+  int dimension = 3;                                 // -2 or -3
   GmshAlgorithm3D algorithm = GmshAlgorithm3D::hxt;  // used when dimension = 3
   MshEncoding encoding = MshEncoding::ascii;
-  std::map<std::string, double> numbers;          // -setnumber NAME VALUE (geo parameters)
-  double characteristic_length_factor = 1.0;      // -clscale
-  int threads = 1;                                // -nt
+  std::map<std::string, double> numbers;      // -setnumber NAME VALUE (geo parameters)
+  double characteristic_length_factor = 1.0;  // -clscale
+  int threads = 1;                            // -nt
 };
 
 // True when a `gmsh` executable is on the PATH.

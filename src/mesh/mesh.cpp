@@ -24,7 +24,9 @@ const NamedGroup* Mesh::find_boundary(std::string_view name) const {
   return find_group(boundaries, name);
 }
 
-const NamedGroup* Mesh::find_region(std::string_view name) const { return find_group(regions, name); }
+const NamedGroup* Mesh::find_region(std::string_view name) const {
+  return find_group(regions, name);
+}
 
 std::vector<Index> Mesh::boundary_nodes(std::string_view name) const {
   const NamedGroup* group = find_boundary(name);
@@ -86,8 +88,10 @@ void set_element_size_definition(Mesh& mesh, ElementSizeDefinition definition) {
 
 std::string_view to_string(ElementSizeDefinition definition) {
   switch (definition) {
-    case ElementSizeDefinition::longest_edge: return "longest_edge";
-    case ElementSizeDefinition::equal_volume_regular_simplex: return "equal_volume_regular_simplex";
+    case ElementSizeDefinition::longest_edge:
+      return "longest_edge";
+    case ElementSizeDefinition::equal_volume_regular_simplex:
+      return "equal_volume_regular_simplex";
   }
   return "unknown";
 }

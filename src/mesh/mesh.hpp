@@ -66,20 +66,20 @@ struct Mesh {
   ElementSizeDefinition element_size_definition = ElementSizeDefinition::longest_edge;
 
   // ---- topology --------------------------------------------------------------------------
-  CsrList node_elements;                // elements containing each node (sorted)
+  CsrList node_elements;                  // elements containing each node (sorted)
   std::vector<Index> element_neighbours;  // per element, per local face: neighbour or -1
-  CsrList node_neighbours;              // nodes sharing an element with each node, itself included
-                                        // (sorted): the sparsity pattern of P1 matrices
-  std::vector<Index> edges;             // 2 node indices per edge (first < second), sorted
+  CsrList node_neighbours;   // nodes sharing an element with each node, itself included
+                             // (sorted): the sparsity pattern of P1 matrices
+  std::vector<Index> edges;  // 2 node indices per edge (first < second), sorted
 
   // ---- boundary --------------------------------------------------------------------------
-  std::vector<Index> boundary_faces;         // `dimension` nodes per exterior face
-  std::vector<Index> boundary_face_element;  // the element that owns each exterior face
+  std::vector<Index> boundary_faces;             // `dimension` nodes per exterior face
+  std::vector<Index> boundary_face_element;      // the element that owns each exterior face
   std::vector<std::int8_t> boundary_face_local;  // its local face index (opposite local node)
-  std::vector<double> boundary_face_normals;   // outward unit normal (3 components)
-  std::vector<double> boundary_face_areas;     // length (2D) or area (3D)
-  std::vector<NamedGroup> boundaries;          // physical groups of faces
-  std::vector<NamedGroup> regions;             // physical groups of elements
+  std::vector<double> boundary_face_normals;     // outward unit normal (3 components)
+  std::vector<double> boundary_face_areas;       // length (2D) or area (3D)
+  std::vector<NamedGroup> boundaries;            // physical groups of faces
+  std::vector<NamedGroup> regions;               // physical groups of elements
 
   // ---- sizes and element access ----------------------------------------------------------
   int nodes_per_element() const { return dimension + 1; }

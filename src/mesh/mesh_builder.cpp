@@ -18,7 +18,8 @@ namespace {
 using core::InputError;
 
 std::string element_name(const MeshInput& input, Index e) {
-  if (!input.element_tags.empty()) return fmt::format("element {} (gmsh tag)", input.element_tags[e]);
+  if (!input.element_tags.empty())
+    return fmt::format("element {} (gmsh tag)", input.element_tags[e]);
   return fmt::format("element {}", e);
 }
 
@@ -29,7 +30,8 @@ std::string node_name(const MeshInput& input, Index n) {
 
 void check_sizes_and_indices(const MeshInput& input) {
   if (input.dimension != 2 && input.dimension != 3) {
-    throw InputError(input.source, fmt::format("a mesh has dimension 2 or 3, not {}", input.dimension));
+    throw InputError(input.source,
+                     fmt::format("a mesh has dimension 2 or 3, not {}", input.dimension));
   }
   const auto per_element = static_cast<std::size_t>(input.dimension + 1);
   if (input.coordinates.size() % 3 != 0) {
@@ -60,18 +62,20 @@ void check_no_isolated_nodes(const MeshInput& input) {
   const auto isolated = std::count(used.begin(), used.end(), 0);
   if (isolated == 0) return;
   const auto first = static_cast<Index>(std::find(used.begin(), used.end(), 0) - used.begin());
-  throw InputError(input.source,
-                   fmt::format("{} isolated node(s) belong to no {}; the first is {} at ({}, {}, {})",
-                               isolated, input.dimension == 3 ? "tetrahedron" : "triangle",
-                               node_name(input, first), input.coordinates[3 * first],
-                               input.coordinates[3 * first + 1], input.coordinates[3 * first + 2]));
+  throw InputError(
+      input.source,
+      fmt::format("{} isolated node(s) belong to no {}; the first is {} at ({}, {}, {})", isolated,
+                  input.dimension == 3 ? "tetrahedron" : "triangle", node_name(input, first),
+                  input.coordinates[3 * first], input.coordinates[3 * first + 1],
+                  input.coordinates[3 * first + 2]));
 }
 
 void check_planar(const MeshInput& input) {
   double extent = 0.0;
   double max_z = 0.0;
   for (std::size_t n = 0; n < input.coordinates.size() / 3; ++n) {
-    extent = std::max({extent, std::abs(input.coordinates[3 * n]), std::abs(input.coordinates[3 * n + 1])});
+    extent = std::max(
+        {extent, std::abs(input.coordinates[3 * n]), std::abs(input.coordinates[3 * n + 1])});
     max_z = std::max(max_z, std::abs(input.coordinates[3 * n + 2]));
   }
   if (max_z > 1e-12 * std::max(extent, 1.0)) {
@@ -85,7 +89,8 @@ std::array<Vec3, Dimension + 1> element_vertices(const MeshInput& input, Index e
   std::array<Vec3, Dimension + 1> x;
   for (int k = 0; k <= Dimension; ++k) {
     const Index n = input.elements[static_cast<std::size_t>(e) * (Dimension + 1) + k];
-    x[k] = Vec3(input.coordinates[3 * n], input.coordinates[3 * n + 1], input.coordinates[3 * n + 2]);
+    x[k] =
+        Vec3(input.coordinates[3 * n], input.coordinates[3 * n + 1], input.coordinates[3 * n + 2]);
   }
   return x;
 }
@@ -133,16 +138,18 @@ void check_and_orient(MeshInput& input, const BuildOptions& options) {
     return;
   }
   // Report the first inverted element (in 2D with mixed orientation: one of the minority).
-  const bool negative_is_minority = 2 * negative_count <= element_count || Dimension == 3 ||
-                                    options.planar_orientation == PlanarOrientation::require_positive;
+  const bool negative_is_minority =
+      2 * negative_count <= element_count || Dimension == 3 ||
+      options.planar_orientation == PlanarOrientation::require_positive;
   for (Index e = 0; e < element_count; ++e) {
     if ((volumes[e] < 0.0) == negative_is_minority) {
-      throw InputError(input.source,
-                       fmt::format("{} is inverted: signed volume {:.6e} ({} of {} elements have "
-                                   "the opposite orientation of the rest)",
-                                   element_name(input, e), volumes[e],
-                                   negative_is_minority ? negative_count : element_count - negative_count,
-                                   element_count));
+      throw InputError(
+          input.source,
+          fmt::format("{} is inverted: signed volume {:.6e} ({} of {} elements have "
+                      "the opposite orientation of the rest)",
+                      element_name(input, e), volumes[e],
+                      negative_is_minority ? negative_count : element_count - negative_count,
+                      element_count));
     }
   }
 }
@@ -162,7 +169,8 @@ void compute_geometry(Mesh& mesh) {
     const auto gradients = barycentric_gradients<Dimension>(x);
     for (int k = 0; k <= Dimension; ++k) {
       for (int c = 0; c < 3; ++c) {
-        mesh.shape_gradients[3 * (static_cast<std::size_t>(e) * (Dimension + 1) + k) + c] = gradients[k][c];
+        mesh.shape_gradients[3 * (static_cast<std::size_t>(e) * (Dimension + 1) + k) + c] =
+            gradients[k][c];
       }
     }
   }
@@ -212,8 +220,9 @@ Mesh build_mesh(MeshInput input, const BuildOptions& options) {
     NamedGroup named{group.name, group.physical_tag,
                      match_exterior_faces(mesh, group.faces, not_exterior)};
     if (not_exterior > 0) {
-      core::warn("{}: {} face(s) of boundary '{}' are not exterior faces of the mesh and are ignored",
-                 input.source, not_exterior, group.name);
+      core::warn(
+          "{}: {} face(s) of boundary '{}' are not exterior faces of the mesh and are ignored",
+          input.source, not_exterior, group.name);
     }
     mesh.boundaries.push_back(std::move(named));
   }

@@ -20,11 +20,14 @@ std::string MshCursor::where() const {
     return fmt::format("{} (${}, byte {})", file_, section_, pos_);
   }
   const std::size_t end = std::min(pos_, bytes_.size());
-  const auto line = 1 + std::count(bytes_.begin(), bytes_.begin() + static_cast<std::ptrdiff_t>(end), '\n');
+  const auto line =
+      1 + std::count(bytes_.begin(), bytes_.begin() + static_cast<std::ptrdiff_t>(end), '\n');
   return fmt::format("{}:{}", file_, line);
 }
 
-void MshCursor::fail(const std::string& message) const { throw core::InputError(where(), message); }
+void MshCursor::fail(const std::string& message) const {
+  throw core::InputError(where(), message);
+}
 
 void MshCursor::skip_space() {
   while (pos_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[pos_]))) ++pos_;
@@ -39,8 +42,8 @@ std::string_view MshCursor::token(const char* what) {
 }
 
 std::string_view MshCursor::line() {
-  while (pos_ < bytes_.size() && (bytes_[pos_] == ' ' || bytes_[pos_] == '\t' || bytes_[pos_] == '\r' ||
-                                  bytes_[pos_] == '\n')) {
+  while (pos_ < bytes_.size() && (bytes_[pos_] == ' ' || bytes_[pos_] == '\t' ||
+                                  bytes_[pos_] == '\r' || bytes_[pos_] == '\n')) {
     ++pos_;
   }
   const std::size_t start = pos_;
@@ -103,7 +106,8 @@ void MshCursor::skip_section(std::string_view section) {
   std::size_t at = pos_;
   while (true) {
     at = bytes_.find(end_tag, at);
-    if (at == std::string_view::npos) fail(fmt::format("missing {} (the section never ends)", end_tag));
+    if (at == std::string_view::npos)
+      fail(fmt::format("missing {} (the section never ends)", end_tag));
     if (at == 0 || bytes_[at - 1] == '\n') break;
     ++at;
   }

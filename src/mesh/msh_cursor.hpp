@@ -47,7 +47,8 @@ class MshCursor {
   void skip_space();
   template <typename T>
   T raw(const char* what) {
-    if (pos_ + sizeof(T) > bytes_.size()) fail(std::string("unexpected end of file reading ") + what);
+    if (pos_ + sizeof(T) > bytes_.size())
+      fail(std::string("unexpected end of file reading ") + what);
     T value;
     std::memcpy(&value, bytes_.data() + pos_, sizeof(T));
     pos_ += sizeof(T);

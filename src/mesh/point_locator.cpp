@@ -48,8 +48,10 @@ PointLocator::PointLocator(const Mesh& mesh, const PointLocatorOptions& options)
       emax = emax.cwiseMax(mesh.node(n));
     }
     for (int c = 0; c < 3; ++c) {
-      lo[c] = std::clamp(static_cast<int>(std::floor((emin[c] - lower_[c]) * inverse_bin_size_[c])), 0, bins_[c] - 1);
-      hi[c] = std::clamp(static_cast<int>(std::floor((emax[c] - lower_[c]) * inverse_bin_size_[c])), 0, bins_[c] - 1);
+      lo[c] = std::clamp(static_cast<int>(std::floor((emin[c] - lower_[c]) * inverse_bin_size_[c])),
+                         0, bins_[c] - 1);
+      hi[c] = std::clamp(static_cast<int>(std::floor((emax[c] - lower_[c]) * inverse_bin_size_[c])),
+                         0, bins_[c] - 1);
     }
     if (d == 2) lo[2] = hi[2] = 0;
   };
@@ -63,7 +65,8 @@ PointLocator::PointLocator(const Mesh& mesh, const PointLocatorOptions& options)
         for (int i = lo[0]; i <= hi[0]; ++i)
           ++bin_elements_.offsets[(static_cast<std::size_t>(k) * bins_[1] + j) * bins_[0] + i + 1];
   }
-  for (std::size_t b = 0; b < bin_total; ++b) bin_elements_.offsets[b + 1] += bin_elements_.offsets[b];
+  for (std::size_t b = 0; b < bin_total; ++b)
+    bin_elements_.offsets[b + 1] += bin_elements_.offsets[b];
   bin_elements_.items.resize(static_cast<std::size_t>(bin_elements_.offsets.back()));
   std::vector<Index> fill(bin_elements_.offsets.begin(), bin_elements_.offsets.end() - 1);
   for (Index e = 0; e < mesh.element_count(); ++e) {
@@ -71,7 +74,8 @@ PointLocator::PointLocator(const Mesh& mesh, const PointLocatorOptions& options)
     for (int k = lo[2]; k <= hi[2]; ++k)
       for (int j = lo[1]; j <= hi[1]; ++j)
         for (int i = lo[0]; i <= hi[0]; ++i)
-          bin_elements_.items[fill[(static_cast<std::size_t>(k) * bins_[1] + j) * bins_[0] + i]++] = e;
+          bin_elements_.items[fill[(static_cast<std::size_t>(k) * bins_[1] + j) * bins_[0] + i]++] =
+              e;
   }
 
   // Seeds: per bin, the listed element whose centroid is closest to the bin's centre.
@@ -116,7 +120,8 @@ std::array<double, 4> PointLocator::barycentric(Index e, const Vec3& point) cons
 bool PointLocator::bin_of(const Vec3& point, std::array<int, 3>& cell) const {
   for (int c = 0; c < mesh_.dimension; ++c) {
     if (!(point[c] >= lower_[c] && point[c] <= upper_[c])) return false;  // also rejects NaN
-    cell[c] = std::min(static_cast<int>((point[c] - lower_[c]) * inverse_bin_size_[c]), bins_[c] - 1);
+    cell[c] =
+        std::min(static_cast<int>((point[c] - lower_[c]) * inverse_bin_size_[c]), bins_[c] - 1);
   }
   if (mesh_.dimension == 2) cell[2] = 0;
   return true;
@@ -157,7 +162,8 @@ PointLocation PointLocator::walk(const Vec3& point, Index start, bool& failed) c
       failed = false;
       return {current, lambda};
     }
-    const Index next = mesh_.element_neighbours[static_cast<std::size_t>(current) * per_element + exit_face];
+    const Index next =
+        mesh_.element_neighbours[static_cast<std::size_t>(current) * per_element + exit_face];
     if (next < 0) break;  // left the mesh through a boundary face: maybe outside, maybe not
     current = next;
   }

@@ -54,7 +54,8 @@ template <int Dimension>
 double longest_edge(const std::array<Vec3, Dimension + 1>& x) {
   double longest2 = 0.0;
   for (int i = 0; i <= Dimension; ++i) {
-    for (int j = i + 1; j <= Dimension; ++j) longest2 = std::max(longest2, (x[i] - x[j]).squaredNorm());
+    for (int j = i + 1; j <= Dimension; ++j)
+      longest2 = std::max(longest2, (x[i] - x[j]).squaredNorm());
   }
   return std::sqrt(longest2);
 }

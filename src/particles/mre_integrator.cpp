@@ -60,8 +60,8 @@ double sphere_inertia(double radius, double density) {
 
 }  // namespace
 
-MreIntegrator::MreIntegrator(const flows::FlowField& flow, const MreModel& model,
-                             double time_step, double start_time)
+MreIntegrator::MreIntegrator(const flows::FlowField& flow, const MreModel& model, double time_step,
+                             double start_time)
     : flow_(flow), model_(model), dt_(time_step), start_time_(start_time) {
   if (!(time_step > 0)) throw std::invalid_argument("MreIntegrator: time step must be positive");
   if (model_.forces.spin_lift != SpinLiftLaw::none && model_.forces.torque == TorqueLaw::none) {
@@ -71,21 +71,27 @@ MreIntegrator::MreIntegrator(const flows::FlowField& flow, const MreModel& model
 
 MreIntegrator::~MreIntegrator() = default;
 
-double MreIntegrator::time() const { return start_time_ + static_cast<double>(step_) * dt_; }
+double MreIntegrator::time() const {
+  return start_time_ + static_cast<double>(step_) * dt_;
+}
 
 void MreIntegrator::relocate(std::size_t particle, std::int32_t host) {
-  if (particle >= active_) throw std::out_of_range("MreIntegrator::relocate: not a released particle");
-  if (!store_.moving(particle)) throw std::logic_error("MreIntegrator::relocate: particle is retired");
+  if (particle >= active_)
+    throw std::out_of_range("MreIntegrator::relocate: not a released particle");
+  if (!store_.moving(particle))
+    throw std::logic_error("MreIntegrator::relocate: particle is retired");
   store_.status[particle] = static_cast<std::uint8_t>(ParticleStatus::active);
   store_.host[particle] = host;
 }
 
 void MreIntegrator::retire(std::size_t particle, ParticleStatus status, const Vec3& position) {
-  if (particle >= active_) throw std::out_of_range("MreIntegrator::retire: not a released particle");
+  if (particle >= active_)
+    throw std::out_of_range("MreIntegrator::retire: not a released particle");
   if (status == ParticleStatus::active || status == ParticleStatus::outside) {
     throw std::invalid_argument("MreIntegrator::retire: status must be exited, deposited or lost");
   }
-  if (!store_.moving(particle)) throw std::logic_error("MreIntegrator::retire: particle is retired");
+  if (!store_.moving(particle))
+    throw std::logic_error("MreIntegrator::retire: particle is retired");
   store_.status[particle] = static_cast<std::uint8_t>(status);
   store_.x[particle] = position.x();
   store_.y[particle] = position.y();
@@ -260,11 +266,14 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
     const double uty = b.u[1][i] + (laplacian ? fa * b.lap[1][i] : 0.0);
     const double utz = b.u[2][i] + (laplacian ? fa * b.lap[2][i] : 0.0);
     const double nvx = (mass * vx[i] + cb * (w0 * utx + w.known[0][i] - ix[i]) +
-                        dt * (now * fx[i] - before * fxo[i])) * inv;
+                        dt * (now * fx[i] - before * fxo[i])) *
+                       inv;
     const double nvy = (mass * vy[i] + cb * (w0 * uty + w.known[1][i] - iy[i]) +
-                        dt * (now * fy[i] - before * fyo[i])) * inv;
+                        dt * (now * fy[i] - before * fyo[i])) *
+                       inv;
     const double nvz = (mass * vz[i] + cb * (w0 * utz + w.known[2][i] - iz[i]) +
-                        dt * (now * fz[i] - before * fzo[i])) * inv;
+                        dt * (now * fz[i] - before * fzo[i])) *
+                       inv;
     const bool moves = status[i] <= kLastMoving;
     w.slip[0][i] = moves ? utx - nvx : 0.0;
     w.slip[1][i] = moves ? uty - nvy : 0.0;
@@ -397,8 +406,8 @@ void MreIntegrator::compute_forces(std::size_t g, std::size_t count, const Scrat
       const Vec3 vorticity = block_vorticity(b, i);
       Vec3 lift = shear_lift_force(forces.shear_lift, slip, vorticity, radius[i], rho_f, nu);
       if (forces.spin_lift != SpinLiftLaw::none) {
-        lift += spin_lift_force(forces.spin_lift, slip, Vec3(s.wx[p], s.wy[p], s.wz[p]),
-                                vorticity, radius[i], rho_f, nu);
+        lift += spin_lift_force(forces.spin_lift, slip, Vec3(s.wx[p], s.wy[p], s.wz[p]), vorticity,
+                                radius[i], rho_f, nu);
       }
       fx[i] += lift.x();
       fy[i] += lift.y();
@@ -421,8 +430,8 @@ void MreIntegrator::prepare() {
                    [](const Release& a, const Release& b) { return a.time < b.time; });
   std::size_t total = 0;
   for (const Release& r : releases) total += r.positions.size();
-  const bool rotation = model_.forces.torque != TorqueLaw::none ||
-                        (external_ != nullptr && external_->has_torques());
+  const bool rotation =
+      model_.forces.torque != TorqueLaw::none || (external_ != nullptr && external_->has_torques());
   store_.resize(total, rotation, external_ != nullptr);
   std::size_t next = 0;
   for (const Release& r : releases) {

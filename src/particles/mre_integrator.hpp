@@ -33,14 +33,14 @@ namespace riley::particles {
 // A group of particles released together.
 struct Release {
   std::vector<Vec3> positions;
-  bool velocity_of_fluid = true;     // v(t_release) = u(r, t_release)
-  Vec3 velocity = Vec3::Zero();      // otherwise
-  bool spin_of_fluid = true;         // Ω_p = ½ ∇×u at release (rotation only)
+  bool velocity_of_fluid = true;  // v(t_release) = u(r, t_release)
+  Vec3 velocity = Vec3::Zero();   // otherwise
+  bool spin_of_fluid = true;      // Ω_p = ½ ∇×u at release (rotation only)
   Vec3 angular_velocity = Vec3::Zero();
-  double radius = 1e-3;              // a (m)
-  std::vector<double> radii;         // per particle (a size distribution); empty: all `radius`
-  double density = 2500;             // ρ_p (kg/m³)
-  double time = 0;                   // release time (s), rounded to the time step
+  double radius = 1e-3;       // a (m)
+  std::vector<double> radii;  // per particle (a size distribution); empty: all `radius`
+  double density = 2500;      // ρ_p (kg/m³)
+  double time = 0;            // release time (s), rounded to the time step
 };
 
 // Forces and torques on the particles that do not come from the fluid: contacts, walls (DEM).

@@ -3,8 +3,9 @@
 namespace riley::particles {
 
 void ParticleStore::resize(std::size_t n, bool rotation, bool external_forces) {
-  for (std::vector<double>* v : {&x, &y, &z, &vx, &vy, &vz, &radius, &density, &vx_old, &vy_old,
-                                 &vz_old, &fx, &fy, &fz, &fx_old, &fy_old, &fz_old, &ix, &iy, &iz}) {
+  for (std::vector<double>* v :
+       {&x,      &y,  &z,  &vx, &vy,     &vz,     &radius, &density, &vx_old, &vy_old,
+        &vz_old, &fx, &fy, &fz, &fx_old, &fy_old, &fz_old, &ix,      &iy,     &iz}) {
     v->assign(n, 0.0);
   }
   for (std::vector<double>* v : {&wx, &wy, &wz, &ox_old, &oy_old, &oz_old}) {

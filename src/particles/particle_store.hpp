@@ -39,8 +39,8 @@ struct ParticleStore {
 
   // Forces and torques that do not come from the fluid (contacts, walls) at t_k, set by an
   // ExternalForces model each step; empty without one.
-  std::vector<double> ext_fx, ext_fy, ext_fz;  // (N)
-  std::vector<double> ext_tx, ext_ty, ext_tz;  // (N m), at t_k
+  std::vector<double> ext_fx, ext_fy, ext_fz;              // (N)
+  std::vector<double> ext_tx, ext_ty, ext_tz;              // (N m), at t_k
   std::vector<double> ext_tx_old, ext_ty_old, ext_tz_old;  // at t_{k−1} (trapezoidal rotation)
 
   std::size_t size() const { return x.size(); }
@@ -48,7 +48,9 @@ struct ParticleStore {
   bool has_external_forces() const { return !ext_fx.empty(); }
   ParticleStatus status_of(std::size_t p) const { return static_cast<ParticleStatus>(status[p]); }
   // Integrated by the time loop (active, or outside until the caller resolves it).
-  bool moving(std::size_t p) const { return status[p] <= static_cast<std::uint8_t>(ParticleStatus::outside); }
+  bool moving(std::size_t p) const {
+    return status[p] <= static_cast<std::uint8_t>(ParticleStatus::outside);
+  }
   void resize(std::size_t n, bool rotation, bool external_forces = false);
 };
 

@@ -14,19 +14,25 @@ namespace riley::recovery {
 
 std::string_view to_string(MeshFamily family) {
   switch (family) {
-    case MeshFamily::irregular: return "irregular";
-    case MeshFamily::regular_conformal: return "regular_conformal";
-    case MeshFamily::regular_nonconformal: return "regular_nonconformal";
+    case MeshFamily::irregular:
+      return "irregular";
+    case MeshFamily::regular_conformal:
+      return "regular_conformal";
+    case MeshFamily::regular_nonconformal:
+      return "regular_nonconformal";
   }
   return "unknown";
 }
 
 MeshFamily parse_mesh_family(std::string_view name) {
-  for (const MeshFamily f : {MeshFamily::irregular, MeshFamily::regular_conformal, MeshFamily::regular_nonconformal}) {
+  for (const MeshFamily f :
+       {MeshFamily::irregular, MeshFamily::regular_conformal, MeshFamily::regular_nonconformal}) {
     if (to_string(f) == name) return f;
   }
-  throw core::InputError("--family", "unknown mesh family \"" + std::string(name) +
-                                         "\" (expected \"irregular\", \"regular_conformal\" or \"regular_nonconformal\")");
+  throw core::InputError(
+      "--family",
+      "unknown mesh family \"" + std::string(name) +
+          "\" (expected \"irregular\", \"regular_conformal\" or \"regular_nonconformal\")");
 }
 
 mesh::Mesh make_study_mesh(MeshFamily family, int n, const std::filesystem::path& geo_file,
@@ -47,7 +53,8 @@ mesh::Mesh make_study_mesh(MeshFamily family, int n, const std::filesystem::path
   mesh::BoxSpec spec;
   spec.cells = {n, n, n};
   spec.upper = Vec3(4, 4, 4);
-  spec.split = family == MeshFamily::regular_conformal ? mesh::BoxSplit::kuhn_six : mesh::BoxSplit::five_uniform;
+  spec.split = family == MeshFamily::regular_conformal ? mesh::BoxSplit::kuhn_six
+                                                       : mesh::BoxSplit::five_uniform;
   return mesh::make_box_mesh(spec);
 }
 
@@ -55,11 +62,12 @@ double mean_element_size(const mesh::Mesh& mesh) {
   double volume = 0.0;
   for (const double v : mesh.element_volumes) volume += v;
   const double mean = volume / mesh.element_count();
-  return mesh.dimension == 3 ? std::cbrt(6.0 * std::sqrt(2.0) * mean) : std::sqrt(4.0 * mean / std::sqrt(3.0));
+  return mesh.dimension == 3 ? std::cbrt(6.0 * std::sqrt(2.0) * mean)
+                             : std::sqrt(4.0 * mean / std::sqrt(3.0));
 }
 
-LevelResult run_study_level(const mesh::Mesh& mesh, int n, TestField field, std::span<const Method> methods,
-                            const RecoveryOptions& options) {
+LevelResult run_study_level(const mesh::Mesh& mesh, int n, TestField field,
+                            std::span<const Method> methods, const RecoveryOptions& options) {
   LevelResult level;
   level.n = n;
   level.nodes = mesh.node_count();

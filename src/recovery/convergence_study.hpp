@@ -16,9 +16,10 @@
 namespace riley::recovery {
 
 enum class MeshFamily {
-  irregular,             // gmsh (HXT) unstructured tetrahedra, size 4/n (examples/recovery/cube.geo)
-  regular_conformal,     // n³ cubes, Kuhn cut into 6 tetrahedra each (mesh::BoxSplit::kuhn_six)
-  regular_nonconformal,  // n³ cubes, the same 5-tetrahedra cut in each (mesh::BoxSplit::five_uniform)
+  irregular,          // gmsh (HXT) unstructured tetrahedra, size 4/n (examples/recovery/cube.geo)
+  regular_conformal,  // n³ cubes, Kuhn cut into 6 tetrahedra each (mesh::BoxSplit::kuhn_six)
+  regular_nonconformal,  // n³ cubes, the same 5-tetrahedra cut in each
+                         // (mesh::BoxSplit::five_uniform)
 };
 
 std::string_view to_string(MeshFamily family);
@@ -51,8 +52,8 @@ struct LevelResult {
   std::vector<MethodResult> methods;
 };
 
-LevelResult run_study_level(const mesh::Mesh& mesh, int n, TestField field, std::span<const Method> methods,
-                            const RecoveryOptions& options = {});
+LevelResult run_study_level(const mesh::Mesh& mesh, int n, TestField field,
+                            std::span<const Method> methods, const RecoveryOptions& options = {});
 
 // Observed order log(e_coarse/e_fine)/log(h_coarse/h_fine).
 double observed_order(double error_coarse, double error_fine, double h_coarse, double h_fine);

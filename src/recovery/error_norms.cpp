@@ -5,8 +5,8 @@
 
 namespace riley::recovery {
 
-ErrorNorms relative_errors(std::span<const double> approximate, std::span<const double> exact, int components,
-                           std::span<const double> nodal_volumes) {
+ErrorNorms relative_errors(std::span<const double> approximate, std::span<const double> exact,
+                           int components, std::span<const double> nodal_volumes) {
   double error2 = 0.0, norm2 = 0.0, volume = 0.0, max_error2 = 0.0;
   for (std::size_t a = 0; a < nodal_volumes.size(); ++a) {
     double e = 0.0, f = 0.0;

@@ -15,7 +15,7 @@ struct ErrorNorms {
 };
 
 // `approximate` and `exact` hold `components` values per node; `nodal_volumes` one per node.
-ErrorNorms relative_errors(std::span<const double> approximate, std::span<const double> exact, int components,
-                           std::span<const double> nodal_volumes);
+ErrorNorms relative_errors(std::span<const double> approximate, std::span<const double> exact,
+                           int components, std::span<const double> nodal_volumes);
 
 }  // namespace riley::recovery

@@ -44,8 +44,8 @@ SparseMatrix ffc_matrix(const mesh::Mesh& mesh, double epsilon) {
         for (int j = 0; j < d; ++j) {
           const double llt = l[i] * l[j];
           const double identity = i == j ? stabilization : 0.0;
-          values[offsets[d * a + i] + d * k + j] += llt - identity;        // block (a, b)
-          values[offsets[d * a + i] + d * self + j] += llt + identity;     // block (a, a)
+          values[offsets[d * a + i] + d * k + j] += llt - identity;     // block (a, b)
+          values[offsets[d * a + i] + d * self + j] += llt + identity;  // block (a, a)
         }
       }
     }
@@ -84,8 +84,11 @@ NodalStencil ffc_rhs_stencil(const mesh::Mesh& mesh) {
 
 }  // namespace
 
-FfcRecovery::FfcRecovery(const mesh::Mesh& mesh, const FfcOptions& options, const SolverOptions& solver)
-    : Recovery(mesh), rhs_(ffc_rhs_stencil(mesh)), solver_(ffc_matrix(mesh, options.epsilon), solver, options.preconditioner) {}
+FfcRecovery::FfcRecovery(const mesh::Mesh& mesh, const FfcOptions& options,
+                         const SolverOptions& solver)
+    : Recovery(mesh),
+      rhs_(ffc_rhs_stencil(mesh)),
+      solver_(ffc_matrix(mesh, options.epsilon), solver, options.preconditioner) {}
 
 void FfcRecovery::gradient(std::span<const double> values, int components, std::span<double> out) {
   const Index n = mesh().node_count();
@@ -96,7 +99,8 @@ void FfcRecovery::gradient(std::span<const double> values, int components, std::
   Eigen::VectorXd x(static_cast<Eigen::Index>(d) * n);
   for (int c = 0; c < components; ++c) {
     for (Index a = 0; a < n; ++a) {
-      for (int i = 0; i < d; ++i) b[d * a + i] = rhs[3 * (static_cast<std::size_t>(components) * a + c) + i];
+      for (int i = 0; i < d; ++i)
+        b[d * a + i] = rhs[3 * (static_cast<std::size_t>(components) * a + c) + i];
     }
     solver_.solve(b, x);
     for (Index a = 0; a < n; ++a) {

@@ -5,10 +5,10 @@
 //   ½ (G_a + G_b) · l_ab = (u_b − u_a) / L_ab,   l_ab the unit vector from a to b, L_ab the length.
 // Multiplied by l_ab, each edge contributes to the rows of both of its nodes
 //   L_ab (G_a + G_b) = 2 (u_b − u_a)/L_ab · l_ab,   L_ab = l_ab l_abᵀ   (Eq. 4.88),
-// and the assembled system is stabilized with ε h S_ab, S_ab = [I −I; −I I], h = L_ab (Eq. 4.89–4.90),
-// which penalizes G_a − G_b and vanishes on constant gradients (so linear fields stay exact).
-// The matrix is symmetric positive definite (d × d blocks on the node graph): CG, one solve per
-// field component. Laplacian: the same recovery applied to the gradient, trace taken.
+// and the assembled system is stabilized with ε h S_ab, S_ab = [I −I; −I I], h = L_ab
+// (Eq. 4.89–4.90), which penalizes G_a − G_b and vanishes on constant gradients (so linear fields
+// stay exact). The matrix is symmetric positive definite (d × d blocks on the node graph): CG, one
+// solve per field component. Laplacian: the same recovery applied to the gradient, trace taken.
 #include "recovery/nodal_stencil.hpp"
 #include "recovery/recovery.hpp"
 #include "recovery/sparse_cg.hpp"

@@ -19,7 +19,8 @@ SparseMatrix consistent_mass_matrix(const mesh::Mesh& mesh) {
       const auto nodes = mesh.element_nodes(e);
       for (int k = 0; k < per_element; ++k) {
         const auto position = std::lower_bound(row.begin(), row.end(), nodes[k]) - row.begin();
-        values[pattern.offsets[a] + position] += mesh.element_volumes[e] * scale * (nodes[k] == a ? 2.0 : 1.0);
+        values[pattern.offsets[a] + position] +=
+            mesh.element_volumes[e] * scale * (nodes[k] == a ? 2.0 : 1.0);
       }
     }
   }
@@ -58,13 +59,14 @@ void L2Recovery::gradient(std::span<const double> values, int components, std::s
   solve_interleaved(rhs, count, out);
 }
 
-void L2Recovery::laplacian(std::span<const double>, std::span<const double> gradient, int components,
-                           std::span<double> out) {
+void L2Recovery::laplacian(std::span<const double>, std::span<const double> gradient,
+                           int components, std::span<double> out) {
   std::vector<double> rhs(out.size());
   standard_divergence(standard_, gradient, components, rhs);
   const Index n = mesh().node_count();
   for (Index a = 0; a < n; ++a) {
-    for (int c = 0; c < components; ++c) rhs[static_cast<std::size_t>(components) * a + c] *= lumped_mass_[a];
+    for (int c = 0; c < components; ++c)
+      rhs[static_cast<std::size_t>(components) * a + c] *= lumped_mass_[a];
   }
   solve_interleaved(rhs, components, out);
 }
@@ -76,7 +78,8 @@ RecoveryReport L2Recovery::report() const {
   r.solves = solver_.solves();
   r.max_iterations = solver_.max_iterations();
   r.max_relative_residual = solver_.max_residual();
-  r.memory_bytes = standard_.memory_bytes() + lumped_mass_.capacity() * sizeof(double) + solver_.memory_bytes();
+  r.memory_bytes =
+      standard_.memory_bytes() + lumped_mass_.capacity() * sizeof(double) + solver_.memory_bytes();
   return r;
 }
 

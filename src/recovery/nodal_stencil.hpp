@@ -24,8 +24,8 @@ struct NodalStencil {
            weights.capacity() * sizeof(double);
   }
 
-  // out[n_r · (components · a + c) + r] = Σ_k w[R k + first_row + r] values[components · columns[k] + c]
-  // for r < n_r = rows_used (first_row + rows_used ≤ rows_per_node).
+  // out[n_r · (components · a + c) + r] = Σ_k w[R k + first_row + r] values[components · columns[k]
+  // + c] for r < n_r = rows_used (first_row + rows_used ≤ rows_per_node).
   void apply(std::span<const double> values, int components, std::span<double> out, int first_row,
              int rows_used) const;
 };

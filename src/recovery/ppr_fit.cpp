@@ -62,7 +62,8 @@ PprFitResult ppr_fit(std::span<const Vec3> offsets, double max_condition, double
   // which is within a factor M of κ₂ and costs a few triangular solves instead of an eigen-
   // decomposition (one of these tests runs per added cloud node).
   const Eigen::LDLT<Matrix> factor(normal);
-  const double rcond = factor.info() == Eigen::Success && factor.isPositive() ? factor.rcond() : 0.0;
+  const double rcond =
+      factor.info() == Eigen::Success && factor.isPositive() ? factor.rcond() : 0.0;
   if (!(rcond > 0.0)) return result;
   result.condition = std::sqrt(1.0 / rcond);
   if (result.condition > max_condition) return result;

@@ -27,6 +27,8 @@ PprFitResult ppr_fit(std::span<const Vec3> offsets, double max_condition, double
                      std::vector<double>* weights);
 
 // Number of monomials of degree ≤ 2 in `dimension` variables: the minimum cloud size m_PPR.
-constexpr int ppr_monomial_count(int dimension) { return dimension == 2 ? 6 : 10; }
+constexpr int ppr_monomial_count(int dimension) {
+  return dimension == 2 ? 6 : 10;
+}
 
 }  // namespace riley::recovery

@@ -14,8 +14,9 @@ enum class CloudOutcome { fitted, fallback };
 // Algorithm 4 for one node. `mark` is a per-thread scratch array of the mesh's size (all zero on
 // entry and on exit). Returns the cloud and, when fitted, 4 weights per cloud node.
 template <int Dimension>
-CloudOutcome grow_cloud(const mesh::Mesh& mesh, Index a, const PprOptions& options, std::vector<char>& mark,
-                        std::vector<Index>& cloud, std::vector<double>& weights) {
+CloudOutcome grow_cloud(const mesh::Mesh& mesh, Index a, const PprOptions& options,
+                        std::vector<char>& mark, std::vector<Index>& cloud,
+                        std::vector<double>& weights) {
   const Vec3 origin = mesh.node(a);
   struct Candidate {
     double distance2;
@@ -52,7 +53,8 @@ CloudOutcome grow_cloud(const mesh::Mesh& mesh, Index a, const PprOptions& optio
   CloudOutcome outcome = CloudOutcome::fallback;
   while (true) {
     if (static_cast<int>(cloud.size()) >= minimum &&
-        ppr_fit<Dimension>(offsets, options.max_condition, options.test_tolerance, &weights).accepted) {
+        ppr_fit<Dimension>(offsets, options.max_condition, options.test_tolerance, &weights)
+            .accepted) {
       outcome = CloudOutcome::fitted;
       break;
     }
@@ -79,14 +81,16 @@ PprClouds build_clouds(const mesh::Mesh& mesh, const PprOptions& options) {
     std::vector<char> mark(static_cast<std::size_t>(n), 0);
 #pragma omp for schedule(dynamic, 256)
     for (Index a = 0; a < n; ++a) {
-      fitted[a] = grow_cloud<Dimension>(mesh, a, options, mark, clouds[a], weights[a]) == CloudOutcome::fitted;
+      fitted[a] = grow_cloud<Dimension>(mesh, a, options, mark, clouds[a], weights[a]) ==
+                  CloudOutcome::fitted;
       if (!fitted[a]) {
         // Standard weights for the gradient, none for the Laplacian (computed afterwards).
         const auto row = mesh.node_neighbours.row(a);
         clouds[a].assign(row.begin(), row.end());
         weights[a].assign(4 * row.size(), 0.0);
         for (std::size_t k = 0; k < row.size(); ++k) {
-          for (int j = 0; j < 3; ++j) weights[a][4 * k + j] = standard.weights[3 * (standard.offsets[a] + k) + j];
+          for (int j = 0; j < 3; ++j)
+            weights[a][4 * k + j] = standard.weights[3 * (standard.offsets[a] + k) + j];
         }
       }
     }
@@ -97,7 +101,8 @@ PprClouds build_clouds(const mesh::Mesh& mesh, const PprOptions& options) {
   std::size_t fitted_sizes = 0;
   Index fitted_count = 0;
   for (Index a = 0; a < n; ++a) {
-    result.stencil.offsets[a + 1] = result.stencil.offsets[a] + static_cast<Index>(clouds[a].size());
+    result.stencil.offsets[a + 1] =
+        result.stencil.offsets[a] + static_cast<Index>(clouds[a].size());
     if (fitted[a]) {
       fitted_sizes += clouds[a].size();
       ++fitted_count;
@@ -106,13 +111,17 @@ PprClouds build_clouds(const mesh::Mesh& mesh, const PprOptions& options) {
       result.fallback.push_back(a);
     }
   }
-  result.mean_cloud_size = fitted_count > 0 ? static_cast<double>(fitted_sizes) / fitted_count : 0.0;
+  result.mean_cloud_size =
+      fitted_count > 0 ? static_cast<double>(fitted_sizes) / fitted_count : 0.0;
   result.stencil.columns.resize(static_cast<std::size_t>(result.stencil.offsets.back()));
   result.stencil.weights.resize(4 * result.stencil.columns.size());
 #pragma omp parallel for schedule(static)
   for (Index a = 0; a < n; ++a) {
-    std::copy(clouds[a].begin(), clouds[a].end(), result.stencil.columns.begin() + result.stencil.offsets[a]);
-    std::copy(weights[a].begin(), weights[a].end(), result.stencil.weights.begin() + 4 * static_cast<std::size_t>(result.stencil.offsets[a]));
+    std::copy(clouds[a].begin(), clouds[a].end(),
+              result.stencil.columns.begin() + result.stencil.offsets[a]);
+    std::copy(
+        weights[a].begin(), weights[a].end(),
+        result.stencil.weights.begin() + 4 * static_cast<std::size_t>(result.stencil.offsets[a]));
     std::vector<Index>().swap(clouds[a]);
     std::vector<double>().swap(weights[a]);
   }
@@ -132,8 +141,8 @@ void PprRecovery::gradient(std::span<const double> values, int components, std::
   clouds_.stencil.apply(values, components, out, 0, 3);
 }
 
-void PprRecovery::laplacian(std::span<const double> values, std::span<const double> gradient, int components,
-                            std::span<double> out) {
+void PprRecovery::laplacian(std::span<const double> values, std::span<const double> gradient,
+                            int components, std::span<double> out) {
   clouds_.stencil.apply(values, components, out, 3, 1);
   // Fallback nodes hold standard gradient weights in rows 0-2: the standard divergence of the
   // recovered gradient there (thesis Eq. 4.79).

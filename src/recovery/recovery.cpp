@@ -21,7 +21,8 @@ void Recovery::laplacian(std::span<const double>, std::span<const double> gradie
   for (Index a = 0; a < n; ++a) {
     for (int c = 0; c < components; ++c) {
       double trace = 0.0;
-      for (int j = 0; j < 3; ++j) trace += second[3 * (3 * (static_cast<std::size_t>(components) * a + c) + j) + j];
+      for (int j = 0; j < 3; ++j)
+        trace += second[3 * (3 * (static_cast<std::size_t>(components) * a + c) + j) + j];
       out[static_cast<std::size_t>(components) * a + c] = trace;
     }
   }
@@ -35,18 +36,23 @@ std::string RecoveryReport::summary() const {
                         mean_cloud_size, max_cloud_size, fallback_nodes);
   }
   if (method == Method::l2 || method == Method::ffc) {
-    text += fmt::format("; {} CG solve(s), at most {} iterations, residual ≤ {:.1e}", solves, max_iterations,
-                        max_relative_residual);
+    text += fmt::format("; {} CG solve(s), at most {} iterations, residual ≤ {:.1e}", solves,
+                        max_iterations, max_relative_residual);
   }
   return text;
 }
 
-std::unique_ptr<Recovery> make_recovery(Method method, const mesh::Mesh& mesh, const RecoveryOptions& options) {
+std::unique_ptr<Recovery> make_recovery(Method method, const mesh::Mesh& mesh,
+                                        const RecoveryOptions& options) {
   switch (method) {
-    case Method::standard: return std::make_unique<StandardRecovery>(mesh);
-    case Method::l2: return std::make_unique<L2Recovery>(mesh, options.solver);
-    case Method::ppr: return std::make_unique<PprRecovery>(mesh, options.ppr);
-    case Method::ffc: return std::make_unique<FfcRecovery>(mesh, options.ffc, options.solver);
+    case Method::standard:
+      return std::make_unique<StandardRecovery>(mesh);
+    case Method::l2:
+      return std::make_unique<L2Recovery>(mesh, options.solver);
+    case Method::ppr:
+      return std::make_unique<PprRecovery>(mesh, options.ppr);
+    case Method::ffc:
+      return std::make_unique<FfcRecovery>(mesh, options.ffc, options.solver);
   }
   return nullptr;
 }

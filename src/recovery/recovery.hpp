@@ -69,12 +69,12 @@ struct RecoveryReport {
   Method method = Method::standard;
   Index nodes = 0;
   // ppr
-  Index fallback_nodes = 0;       // nodes recovered with the standard method instead
-  double mean_cloud_size = 0.0;   // over the nodes with a successful fit
+  Index fallback_nodes = 0;      // nodes recovered with the standard method instead
+  double mean_cloud_size = 0.0;  // over the nodes with a successful fit
   int max_cloud_size = 0;
   // l2, ffc: all solves since the Recovery was built
   int solves = 0;
-  int max_iterations = 0;         // the largest CG iteration count of one solve
+  int max_iterations = 0;  // the largest CG iteration count of one solve
   double max_relative_residual = 0.0;
   // Memory held by the Recovery object (operators, matrices, clouds), bytes.
   std::size_t memory_bytes = 0;
@@ -97,8 +97,8 @@ class Recovery {
 
   // Nodal Laplacians, out[components * node + c]. `gradient` must be this method's gradient of
   // `values`. Default (standard, ffc): the gradient of the gradient, trace taken (thesis §4.4.2).
-  virtual void laplacian(std::span<const double> values, std::span<const double> gradient, int components,
-                         std::span<double> out);
+  virtual void laplacian(std::span<const double> values, std::span<const double> gradient,
+                         int components, std::span<double> out);
 
   virtual RecoveryReport report() const = 0;
 

@@ -13,8 +13,8 @@
 
 namespace riley::recovery {
 
-SparseMatrix csr_to_eigen(Index rows, std::span<const Index> offsets, std::span<const Index> columns,
-                          std::span<const double> values) {
+SparseMatrix csr_to_eigen(Index rows, std::span<const Index> offsets,
+                          std::span<const Index> columns, std::span<const double> values) {
   SparseMatrix m(rows, rows);
   m.resizeNonZeros(static_cast<Eigen::Index>(columns.size()));
   std::copy(offsets.begin(), offsets.end(), m.outerIndexPtr());
@@ -24,9 +24,11 @@ SparseMatrix csr_to_eigen(Index rows, std::span<const Index> offsets, std::span<
 }
 
 struct CgSolver::Implementation {
-  using Jacobi = Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>>;
-  using Cholesky = Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
-                                            Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>;
+  using Jacobi = Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
+                                          Eigen::DiagonalPreconditioner<double>>;
+  using Cholesky = Eigen::ConjugateGradient<
+      SparseMatrix, Eigen::Lower | Eigen::Upper,
+      Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>;
   Preconditioner kind;
   Jacobi jacobi;
   Cholesky cholesky;
@@ -38,7 +40,9 @@ struct CgSolver::Implementation {
 };
 
 CgSolver::CgSolver(SparseMatrix matrix, const SolverOptions& options, Preconditioner preconditioner)
-    : matrix_(std::move(matrix)), options_(options), implementation_(std::make_unique<Implementation>()) {
+    : matrix_(std::move(matrix)),
+      options_(options),
+      implementation_(std::make_unique<Implementation>()) {
   implementation_->kind = preconditioner;
   implementation_->visit([&](auto& cg) {
     cg.setTolerance(options.tolerance);
@@ -65,9 +69,10 @@ void CgSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
     max_iterations_ = std::max(max_iterations_, static_cast<int>(cg.iterations()));
     max_residual_ = std::max(max_residual_, static_cast<double>(cg.error()));
     if (cg.info() != Eigen::Success) {
-      throw core::SolverError(fmt::format("recovery: CG did not converge in {} iterations (relative residual "
-                                          "{:.3e}, tolerance {:.1e})",
-                                          cg.iterations(), cg.error(), options_.tolerance));
+      throw core::SolverError(
+          fmt::format("recovery: CG did not converge in {} iterations (relative residual "
+                      "{:.3e}, tolerance {:.1e})",
+                      cg.iterations(), cg.error(), options_.tolerance));
     }
     return 0;
   });

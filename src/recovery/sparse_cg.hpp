@@ -16,8 +16,8 @@ namespace riley::recovery {
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
 // Copies a CSR matrix (row offsets, column indices, values) into an Eigen matrix.
-SparseMatrix csr_to_eigen(Index rows, std::span<const Index> offsets, std::span<const Index> columns,
-                          std::span<const double> values);
+SparseMatrix csr_to_eigen(Index rows, std::span<const Index> offsets,
+                          std::span<const Index> columns, std::span<const double> values);
 
 class CgSolver {
  public:

@@ -36,12 +36,13 @@ NodalStencil standard_gradient_stencil(const mesh::Mesh& mesh) {
 StandardRecovery::StandardRecovery(const mesh::Mesh& mesh)
     : Recovery(mesh), stencil_(standard_gradient_stencil(mesh)) {}
 
-void StandardRecovery::gradient(std::span<const double> values, int components, std::span<double> out) {
+void StandardRecovery::gradient(std::span<const double> values, int components,
+                                std::span<double> out) {
   stencil_.apply(values, components, out, 0, 3);
 }
 
-void StandardRecovery::laplacian(std::span<const double>, std::span<const double> gradient, int components,
-                                 std::span<double> out) {
+void StandardRecovery::laplacian(std::span<const double>, std::span<const double> gradient,
+                                 int components, std::span<double> out) {
   standard_divergence(stencil_, gradient, components, out);
 }
 
@@ -50,18 +51,21 @@ void standard_divergence_at(const NodalStencil& stencil, Index a, std::span<cons
   for (int c = 0; c < components; ++c) {
     double divergence = 0.0;
     for (Index k = stencil.offsets[a]; k < stencil.offsets[a + 1]; ++k) {
-      const double* w = stencil.weights.data() + static_cast<std::size_t>(stencil.rows_per_node) * k;
-      const double* g = gradient.data() + 3 * (static_cast<std::size_t>(components) * stencil.columns[k] + c);
+      const double* w =
+          stencil.weights.data() + static_cast<std::size_t>(stencil.rows_per_node) * k;
+      const double* g =
+          gradient.data() + 3 * (static_cast<std::size_t>(components) * stencil.columns[k] + c);
       divergence += w[0] * g[0] + w[1] * g[1] + w[2] * g[2];
     }
     out[static_cast<std::size_t>(components) * a + c] = divergence;
   }
 }
 
-void standard_divergence(const NodalStencil& stencil, std::span<const double> gradient, int components,
-                         std::span<double> out) {
+void standard_divergence(const NodalStencil& stencil, std::span<const double> gradient,
+                         int components, std::span<double> out) {
 #pragma omp parallel for schedule(static)
-  for (Index a = 0; a < stencil.node_count(); ++a) standard_divergence_at(stencil, a, gradient, components, out);
+  for (Index a = 0; a < stencil.node_count(); ++a)
+    standard_divergence_at(stencil, a, gradient, components, out);
 }
 
 RecoveryReport StandardRecovery::report() const {

@@ -28,10 +28,11 @@ class StandardRecovery final : public Recovery {
 
 // out[C a + c] = Σ_j Σ_b W_ab[j] gradient[3 (C b + c) + j]: the standard recovery of the
 // divergence of each row of a nodal gradient field (for Laplacians, and for ppr fallbacks).
-void standard_divergence(const NodalStencil& stencil, std::span<const double> gradient, int components,
-                         std::span<double> out);
+void standard_divergence(const NodalStencil& stencil, std::span<const double> gradient,
+                         int components, std::span<double> out);
 // The same for one node only.
-void standard_divergence_at(const NodalStencil& stencil, Index node, std::span<const double> gradient,
-                            int components, std::span<double> out);
+void standard_divergence_at(const NodalStencil& stencil, Index node,
+                            std::span<const double> gradient, int components,
+                            std::span<double> out);
 
 }  // namespace riley::recovery

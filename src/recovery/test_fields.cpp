@@ -57,7 +57,9 @@ TestFieldSample ethier_steinman(const Vec3& x) {
 
 }  // namespace
 
-std::span<const TestFieldInfo> test_fields() { return table; }
+std::span<const TestFieldInfo> test_fields() {
+  return table;
+}
 
 TestField parse_test_field(std::string_view name, std::string_view where) {
   std::string known;
@@ -65,8 +67,8 @@ TestField parse_test_field(std::string_view name, std::string_view where) {
     if (info.name == name) return info.field;
     known += (known.empty() ? "\"" : ", \"") + std::string(info.name) + "\"";
   }
-  throw core::InputError(std::string(where),
-                         "unknown field \"" + std::string(name) + "\" (expected one of " + known + ")");
+  throw core::InputError(std::string(where), "unknown field \"" + std::string(name) +
+                                                 "\" (expected one of " + known + ")");
 }
 
 std::string_view to_string(TestField field) {
@@ -96,7 +98,8 @@ NodalTestField evaluate_at_nodes(TestField field, std::span<const double> coordi
   f.convective.resize(3 * n);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
-    const TestFieldSample s = evaluate(field, Vec3(coordinates[3 * k], coordinates[3 * k + 1], coordinates[3 * k + 2]));
+    const TestFieldSample s =
+        evaluate(field, Vec3(coordinates[3 * k], coordinates[3 * k + 1], coordinates[3 * k + 2]));
     for (int i = 0; i < 3; ++i) {
       f.velocity[3 * k + i] = s.velocity[i];
       f.laplacian[3 * k + i] = s.laplacian[i];

@@ -4,13 +4,15 @@
 
 namespace riley::recovery {
 
-void convective_term(std::span<const double> velocity, std::span<const double> gradient, std::span<double> out) {
+void convective_term(std::span<const double> velocity, std::span<const double> gradient,
+                     std::span<double> out) {
   const auto n = static_cast<std::ptrdiff_t>(velocity.size() / 3);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t a = 0; a < n; ++a) {
     const double* u = velocity.data() + 3 * a;
     const double* g = gradient.data() + 9 * a;
-    for (int i = 0; i < 3; ++i) out[3 * a + i] = g[3 * i] * u[0] + g[3 * i + 1] * u[1] + g[3 * i + 2] * u[2];
+    for (int i = 0; i < 3; ++i)
+      out[3 * a + i] = g[3 * i] * u[0] + g[3 * i + 1] * u[1] + g[3 * i + 2] * u[2];
   }
 }
 
@@ -25,17 +27,22 @@ void vorticity(std::span<const double> gradient, std::span<double> out) {
   }
 }
 
-void material_derivative(std::span<const double> velocity, std::span<const double> previous_velocity,
-                         double time_step, std::span<const double> gradient, std::span<double> out) {
-  if (!(time_step > 0.0)) throw std::invalid_argument("material_derivative: the time step must be positive");
+void material_derivative(std::span<const double> velocity,
+                         std::span<const double> previous_velocity, double time_step,
+                         std::span<const double> gradient, std::span<double> out) {
+  if (!(time_step > 0.0))
+    throw std::invalid_argument("material_derivative: the time step must be positive");
   convective_term(velocity, gradient, out);
   const auto count = static_cast<std::ptrdiff_t>(velocity.size());
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t k = 0; k < count; ++k) out[k] += (velocity[k] - previous_velocity[k]) / time_step;
+  for (std::ptrdiff_t k = 0; k < count; ++k)
+    out[k] += (velocity[k] - previous_velocity[k]) / time_step;
 }
 
-VelocityDerivatives recover_velocity_derivatives(Recovery& recovery, std::span<const double> velocity,
-                                                 bool with_laplacian, std::optional<PreviousVelocity> previous) {
+VelocityDerivatives recover_velocity_derivatives(Recovery& recovery,
+                                                 std::span<const double> velocity,
+                                                 bool with_laplacian,
+                                                 std::optional<PreviousVelocity> previous) {
   const std::size_t n = velocity.size() / 3;
   VelocityDerivatives d;
   d.gradient.resize(9 * n);

@@ -12,14 +12,16 @@
 namespace riley::recovery {
 
 // (u·∇u)_i = Σ_j u_j G(i, j) at every node.
-void convective_term(std::span<const double> velocity, std::span<const double> gradient, std::span<double> out);
+void convective_term(std::span<const double> velocity, std::span<const double> gradient,
+                     std::span<double> out);
 
 // ω = ∇×u = (G(2,1) − G(1,2), G(0,2) − G(2,0), G(1,0) − G(0,1)).
 void vorticity(std::span<const double> gradient, std::span<double> out);
 
 // Du/Dt ≈ (u^{n+1} − u^n)/Δt + u^{n+1}·∇u^{n+1} (Eq. 4.76–4.77), `gradient` of u^{n+1}.
-void material_derivative(std::span<const double> velocity, std::span<const double> previous_velocity,
-                         double time_step, std::span<const double> gradient, std::span<double> out);
+void material_derivative(std::span<const double> velocity,
+                         std::span<const double> previous_velocity, double time_step,
+                         std::span<const double> gradient, std::span<double> out);
 
 struct VelocityDerivatives {
   std::vector<double> gradient;    // 9 per node
@@ -35,8 +37,8 @@ struct PreviousVelocity {
 };
 
 // Everything above from one gradient pass (and one Laplacian pass if `with_laplacian`).
-VelocityDerivatives recover_velocity_derivatives(Recovery& recovery, std::span<const double> velocity,
-                                                 bool with_laplacian,
-                                                 std::optional<PreviousVelocity> previous = std::nullopt);
+VelocityDerivatives recover_velocity_derivatives(
+    Recovery& recovery, std::span<const double> velocity, bool with_laplacian,
+    std::optional<PreviousVelocity> previous = std::nullopt);
 
 }  // namespace riley::recovery

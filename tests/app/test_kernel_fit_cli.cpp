@@ -72,7 +72,8 @@ velocity = [0.0, 0.0, 0.0]
 [forces.history]
 method = "window_tail"
 window = 0.005
-coefficients = ")" + coefficients + "\"\n";
+coefficients = ")" +
+         coefficients + "\"\n";
 }
 
 }  // namespace
@@ -81,8 +82,8 @@ coefficients = ")" + coefficients + "\"\n";
 // coefficients (load_kernel_table_file checks bound_i1 against history::i1_bound to 1e-4).
 TEST(KernelFitCli, WritesALoadableTable) {
   const fs::path table = scratch() / "i2t_m2.toml";
-  const Result r = run("kernel-fit --cost i2t --exponentials 2 --restarts 2 --quiet --output " +
-                       table.string());
+  const Result r =
+      run("kernel-fit --cost i2t --exponentials 2 --restarts 2 --quiet --output " + table.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("I_1 bound (Eq. 3.41)"), std::string::npos) << r.output;
   const riley::history::KernelTable k = riley::history::load_kernel_table_file(table.string());
@@ -106,8 +107,8 @@ TEST(KernelFitCli, CaseUsesATableFileRelativeToItself) {
   const fs::path directory = scratch() / "case_dir";
   const fs::path table = directory / "tables" / "fit.toml";
   fs::create_directories(table.parent_path());
-  const Result fit = run("kernel-fit --cost i2t --exponentials 2 --restarts 2 --quiet --output " +
-                         table.string());
+  const Result fit =
+      run("kernel-fit --cost i2t --exponentials 2 --restarts 2 --quiet --output " + table.string());
   ASSERT_EQ(fit.status, 0) << fit.output;
   const fs::path file = directory / "case.toml";
   write_text(file, settling_case("file:tables/fit.toml"));

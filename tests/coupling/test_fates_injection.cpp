@@ -38,8 +38,10 @@ TEST(MeshBoundaries, RejectsUnknownDuplicateAndMissingBoundaries) {
     FAIL() << "no error";
   } catch (const core::InputError& e) {
     EXPECT_EQ(e.where(), "case.toml:7:3");
-    EXPECT_NE(std::string(e.what()).find("no boundary named 'outlet'"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("x_max"), std::string::npos) << e.what();  // the known ones
+    EXPECT_NE(std::string(e.what()).find("no boundary named 'outlet'"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("x_max"), std::string::npos)
+        << e.what();  // the known ones
   }
   roles = box_roles();
   roles[1].name = "x_min";
@@ -210,7 +212,8 @@ TEST(ParticleFates, EveryParticleIsAccountedForAtEveryStep) {
           << "particle " << r.index << " on boundary " << r.boundary << " at t = " << r.time
           << " at (" << r.position.transpose() << ")";
     }
-    EXPECT_NEAR(r.position.y() - 0.3 * (r.position.x() - 1e-3), tracker.releases()[0].positions[k].y(), 1e-9);
+    EXPECT_NEAR(r.position.y() - 0.3 * (r.position.x() - 1e-3),
+                tracker.releases()[0].positions[k].y(), 1e-9);
   }
 }
 

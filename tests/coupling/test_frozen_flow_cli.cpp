@@ -89,7 +89,8 @@ viscosity = 1e-6
 cells = [6, 6, 6]
 jitter = 0.2
 
-)" + flow + boundaries + R"(
+)" + flow +
+         boundaries + R"(
 [forces]
 gravity = [0.0, 0.0, 0.0]
 
@@ -154,7 +155,8 @@ void expect_known_counts(const fs::path& dir) {
 
 TEST(FrozenFlowCli, AnalyticFlowOnABoxCountsEveryParticle) {
   const fs::path file = write_case("uniform.toml", uniform_case(kAnalyticFlow, kBoxRoles));
-  const Result r = run("run " + file.string() + " --quiet --output " + (scratch() / "analytic").string());
+  const Result r =
+      run("run " + file.string() + " --quiet --output " + (scratch() / "analytic").string());
   ASSERT_EQ(r.status, 0) << r.output;
   expect_known_counts(scratch() / "analytic");
 }
@@ -181,16 +183,18 @@ TEST(FrozenFlowCli, StoredFlowFromAVtuCountsEveryParticle) {
   riley::io::write_vtu(scratch() / "flow.vtu", grid);
   const std::string stored = "[flow]\nfile = \"flow.vtu\"\nrecovery = \"standard\"\n";
   const fs::path file = write_case("stored.toml", uniform_case(stored, kBoxRoles));
-  const Result r = run("run " + file.string() + " --quiet --output " + (scratch() / "stored").string());
+  const Result r =
+      run("run " + file.string() + " --quiet --output " + (scratch() / "stored").string());
   ASSERT_EQ(r.status, 0) << r.output;
   expect_known_counts(scratch() / "stored");
 
   // A stored flow from another mesh is refused before the run.
   const fs::path other = write_case(
-      "other_mesh.toml", uniform_case(stored, kBoxRoles).replace(
-                             uniform_case(stored, kBoxRoles).find("cells = [6, 6, 6]"), 17,
-                             "cells = [5, 6, 6]"));
-  const Result bad = run("run " + other.string() + " --quiet --output " + (scratch() / "bad").string());
+      "other_mesh.toml", uniform_case(stored, kBoxRoles)
+                             .replace(uniform_case(stored, kBoxRoles).find("cells = [6, 6, 6]"), 17,
+                                      "cells = [5, 6, 6]"));
+  const Result bad =
+      run("run " + other.string() + " --quiet --output " + (scratch() / "bad").string());
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.output.find("from another mesh"), std::string::npos) << bad.output;
   EXPECT_FALSE(fs::exists(scratch() / "bad" / "fates.csv"));

@@ -18,9 +18,7 @@ using testing::cube_mesh;
 // ∇u = e^{−t} M and Du/Dt = −e^{−t} M x + e^{−2t} M² x; time interpolation is not.
 class DecayingLinearFlow final : public flows::FlowField {
  public:
-  DecayingLinearFlow() {
-    m_ << 0.2, -1.0, 0.1, 1.0, -0.3, 0.0, 0.05, 0.2, 0.1;
-  }
+  DecayingLinearFlow() { m_ << 0.2, -1.0, 0.1, 1.0, -0.3, 0.0, 0.05, 0.2, 0.1; }
   std::string name() const override { return "decaying_linear"; }
   flows::FlowScales scales() const override { return {1, 1, 1}; }
   flows::FlowSample sample(const Vec3& x, double t) const override {
@@ -67,8 +65,8 @@ TEST(MeshFlow, InterpolatesLinearlyInTime) {
   const Vec3 x(0.3, -0.2, 0.45);
   for (double t : {0.5, 0.55, 0.6, 0.7}) {
     const double later = (t - 0.5) / 0.2;
-    const Vec3 expected = ((1 - later) * std::exp(-0.5) + later * std::exp(-0.7)) *
-                          (analytic.matrix() * x);
+    const Vec3 expected =
+        ((1 - later) * std::exp(-0.5) + later * std::exp(-0.7)) * (analytic.matrix() * x);
     const flows::FlowSample s = flow.sample(x, t);
     EXPECT_LT((s.velocity - expected).norm(), 1e-14) << t;
     // ∂u/∂t is the difference quotient of the two states, the same at every t of the interval.
@@ -122,7 +120,8 @@ TEST(MeshFlow, RejectsStatesOfAnotherMesh) {
   const mesh::Mesh other = cube_mesh(4, 0, 1);
   const DecayingLinearFlow analytic;
   MeshFlow flow(mesh);
-  EXPECT_THROW(flow.set_steady(sample_flow_state(analytic, other, 0.0, false)), std::invalid_argument);
+  EXPECT_THROW(flow.set_steady(sample_flow_state(analytic, other, 0.0, false)),
+               std::invalid_argument);
   EXPECT_THROW(flow.sample(Vec3(0.5, 0.5, 0.5), 0.0), std::logic_error);  // no state yet
 }
 

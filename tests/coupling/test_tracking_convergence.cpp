@@ -116,7 +116,8 @@ TEST_P(EthierSteinmanConvergence, SecondOrderInMeshSize) {
   for (int cells : {6, 12, 24}) {
     const mesh::Mesh mesh = cube_mesh(cells, -1, 1);
     std::size_t outside = 0;
-    const auto meshed = track_on_mesh(flow, mesh, model, release, dt, end, fluid_interval, &outside);
+    const auto meshed =
+        track_on_mesh(flow, mesh, model, release, dt, end, fluid_interval, &outside);
     ASSERT_EQ(outside, 0u);
     errors.push_back(rms_distance(reference.positions, meshed.positions));
   }
@@ -134,12 +135,12 @@ TEST_P(EthierSteinmanConvergence, SecondOrderInMeshSize) {
   EXPECT_LT(order_fine, 2.3);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Particles, EthierSteinmanConvergence,
-    ::testing::Values(ConvergenceCase{"tracer", 0.05, 1.0, false},
-                      ConvergenceCase{"inertial", 0.05, 4.0, false},
-                      ConvergenceCase{"inertial_with_history", 0.05, 4.0, true}),
-    [](const auto& test_info) { return std::string(test_info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Particles, EthierSteinmanConvergence,
+                         ::testing::Values(ConvergenceCase{"tracer", 0.05, 1.0, false},
+                                           ConvergenceCase{"inertial", 0.05, 4.0, false},
+                                           ConvergenceCase{"inertial_with_history", 0.05, 4.0,
+                                                           true}),
+                         [](const auto& test_info) { return std::string(test_info.param.name); });
 
 TEST(TrackingVerification, TimeInterpolationIsSecondOrderInTheFluidStep) {
   // u = e^{−t} M x is exact in space on P1; only the time interpolation between fluid states
@@ -160,8 +161,8 @@ TEST(TrackingVerification, TimeInterpolationIsSecondOrderInTheFluidStep) {
     errors.push_back(largest_distance(reference.positions, coarse.positions));
   }
   const double order = std::log2(errors[1] / errors[2]);
-  std::printf("time interpolation: errors %.3g %.3g %.3g, orders %.2f %.2f\n", errors[0],
-              errors[1], errors[2], std::log2(errors[0] / errors[1]), order);
+  std::printf("time interpolation: errors %.3g %.3g %.3g, orders %.2f %.2f\n", errors[0], errors[1],
+              errors[2], std::log2(errors[0] / errors[1]), order);
   RecordProperty("order", std::to_string(order));
   EXPECT_GT(order, 1.8);
   EXPECT_LT(order, 2.3);
@@ -185,7 +186,8 @@ TEST(TrackingVerification, RecoveredDerivativesConvergeWithPpr) {
     particles::MreIntegrator integrator(meshed_flow, model, dt);
     integrator.add_release(release);
     integrator.run(end, [](const particles::MreIntegrator&) { return true; });
-    errors.push_back(largest_distance(reference.positions, testing::state_of(integrator).positions));
+    errors.push_back(
+        largest_distance(reference.positions, testing::state_of(integrator).positions));
   }
   const double order = std::log2(errors[1] / errors[2]);
   std::printf("PPR-recovered derivatives: errors %.3g %.3g %.3g, orders %.2f %.2f\n", errors[0],

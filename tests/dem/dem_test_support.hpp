@@ -18,8 +18,8 @@ inline double sphere_mass(double a, double rho) {
 }
 
 struct ImpactSetup {
-  double radius = 2.55e-3;   // Kharaz, Gorham & Salman (2001) alumina sphere (used by
-  double density = 4000;     // Di Renzo & Di Maio 2004 and Thornton et al. 2013)
+  double radius = 2.55e-3;  // Kharaz, Gorham & Salman (2001) alumina sphere (used by
+  double density = 4000;    // Di Renzo & Di Maio 2004 and Thornton et al. 2013)
   Material particle{"alumina", 380e9, 0.23};
   Material wall{"aluminium", 70e9, 0.33};
   PairProperties pair{1.0, 0.0, 0.0};
@@ -63,8 +63,8 @@ inline ImpactResult run_impact(const ImpactSetup& s) {
   double reference_duration = theory.contact_duration;
   if (s.contact.law == ContactLaw::linear) {
     const double m = sphere_mass(s.radius, s.density);
-    reference_duration = linear_contact_duration(s.contact.normal_stiffness,
-                                                 s.sphere_on_sphere ? 0.5 * m : m, 0.0);
+    reference_duration =
+        linear_contact_duration(s.contact.normal_stiffness, s.sphere_on_sphere ? 0.5 * m : m, 0.0);
   }
   ImpactResult result;
   result.hertz_duration = theory.contact_duration;
@@ -102,7 +102,8 @@ inline ImpactResult run_impact(const ImpactSetup& s) {
     const double fn = std::abs(Vec3(p.ext_fx[0], p.ext_fy[0], p.ext_fz[0]).dot(n0));
     result.peak_force = std::max(result.peak_force, fn);
     if (previous_overlap <= 0 && overlap > 0 && start < 0) {
-      start = previous_time + (t - previous_time) * (-previous_overlap) / (overlap - previous_overlap);
+      start =
+          previous_time + (t - previous_time) * (-previous_overlap) / (overlap - previous_overlap);
     }
     if (previous_overlap > 0 && overlap <= 0 && start >= 0 && end < 0) {
       end = previous_time + (t - previous_time) * previous_overlap / (previous_overlap - overlap);

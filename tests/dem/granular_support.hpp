@@ -24,11 +24,13 @@ inline void add_box(ContactModel& model, double side, double height, int materia
 
 // A simple cubic lattice of `count` points with spacing `spacing`, `per_row` per row, starting
 // at `origin` (layers fill x, then y, then z).
-inline std::vector<Vec3> lattice(std::size_t count, double spacing, int per_row, const Vec3& origin) {
+inline std::vector<Vec3> lattice(std::size_t count, double spacing, int per_row,
+                                 const Vec3& origin) {
   std::vector<Vec3> points;
   for (std::size_t i = 0; i < count; ++i) {
     const auto ix = static_cast<double>(i % static_cast<std::size_t>(per_row));
-    const auto iy = static_cast<double>((i / static_cast<std::size_t>(per_row)) % static_cast<std::size_t>(per_row));
+    const auto iy = static_cast<double>((i / static_cast<std::size_t>(per_row)) %
+                                        static_cast<std::size_t>(per_row));
     const auto iz = static_cast<double>(i / static_cast<std::size_t>(per_row * per_row));
     points.push_back(origin + spacing * Vec3(ix, iy, iz));
   }
@@ -87,8 +89,8 @@ inline GasResult run_elastic_gas(std::size_t count, long steps) {
   long contacts_started = 0;
   vv.run(steps, [&](const VelocityVerlet& v) {
     const double energy = v.kinetic_energy() + model.elastic_energy();
-    result.worst_relative_error = std::max(result.worst_relative_error,
-                                           std::abs(energy / result.initial_energy - 1));
+    result.worst_relative_error =
+        std::max(result.worst_relative_error, std::abs(energy / result.initial_energy - 1));
     contacts_started += static_cast<long>(model.contact_count());
     return true;
   });

@@ -115,8 +115,8 @@ TEST(DemCli, DroppedSphereReboundsWithTheSetRestitution) {
 TEST(DemCli, TimeStepAboveTheHertzLimitIsRefusedWithTheNumbers) {
   // The shortest contact at 1 m/s lasts 1.616e-4 s: the limit is t_c / 15 = 1.077e-5 s.
   const fs::path out = scratch() / "coarse_out";
-  const Result r = run("run " + example().string() + " -o " + out.string() +
-                       " --set time.step=2e-5");
+  const Result r =
+      run("run " + example().string() + " -o " + out.string() + " --set time.step=2e-5");
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("time.step"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("time.step = 2e-05 s"), std::string::npos) << r.output;

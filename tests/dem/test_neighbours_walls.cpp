@@ -55,7 +55,7 @@ TEST(NeighbourList, FindsExactlyTheBruteForcePairs) {
     int previous = -1;
     for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
       const int j = list.pair(k).partner;
-      EXPECT_GT(j, previous);  // rows sorted
+      EXPECT_GT(j, previous);             // rows sorted
       EXPECT_GT(j, static_cast<int>(i));  // half list
       previous = j;
       found.insert({static_cast<int>(i), j});
@@ -156,9 +156,9 @@ TEST(TriangleWall, FaceEdgeAndVertexContactsCountOnce) {
   const Vec3 v(0.1, 0.0, -0.5);
   const Wall plane = Wall::plane(Vec3::Zero(), Vec3::UnitZ());
   const Wall mesh = Wall::triangles(fan_square(0.0, 0.0));
-  for (const Vec3& x : {Vec3(0.3, 0.1, 0.99 * a), Vec3(0.3, 0.3, 0.99 * a),
-                        Vec3(0.0, 0.0, 0.99 * a), Vec3(0.001, -0.002, 0.98 * a),
-                        Vec3(0.5, 0.0, 0.995 * a)}) {
+  for (const Vec3& x :
+       {Vec3(0.3, 0.1, 0.99 * a), Vec3(0.3, 0.3, 0.99 * a), Vec3(0.0, 0.0, 0.99 * a),
+        Vec3(0.001, -0.002, 0.98 * a), Vec3(0.5, 0.0, 0.995 * a)}) {
     const Vec3 expected = wall_force_on(plane, x, v, a);
     const Vec3 got = wall_force_on(mesh, x, v, a);
     EXPECT_GT(expected.z(), 0);
@@ -190,13 +190,13 @@ TEST(MovingWalls, RotatingDrumDragsTheSphere) {
   // A translating plane: a sphere at rest feels the damping of the approaching wall.
   Wall piston = Wall::plane(Vec3::Zero(), Vec3::UnitZ());
   piston.motion.velocity = Vec3(0, 0, 1.0);
-  const Vec3 at_rest = wall_force_on(Wall::plane(Vec3::Zero(), Vec3::UnitZ()),
-                                     Vec3(0, 0, 0.99 * a), Vec3::Zero(), a);
+  const Vec3 at_rest = wall_force_on(Wall::plane(Vec3::Zero(), Vec3::UnitZ()), Vec3(0, 0, 0.99 * a),
+                                     Vec3::Zero(), a);
   const Vec3 pushed = wall_force_on(piston, Vec3(0, 0, 0.99 * a), Vec3::Zero(), a);
   EXPECT_GT(pushed.z(), at_rest.z());
   // ... and equals the force on a sphere moving towards a fixed wall at the same speed.
-  const Vec3 moving = wall_force_on(Wall::plane(Vec3::Zero(), Vec3::UnitZ()),
-                                    Vec3(0, 0, 0.99 * a), Vec3(0, 0, -1.0), a);
+  const Vec3 moving = wall_force_on(Wall::plane(Vec3::Zero(), Vec3::UnitZ()), Vec3(0, 0, 0.99 * a),
+                                    Vec3(0, 0, -1.0), a);
   EXPECT_NEAR((pushed - moving).norm(), 0.0, 1e-12 * moving.norm());
 }
 

@@ -85,19 +85,19 @@ TEST_P(NormalImpact, ElasticDurationAndPeakForceAreHertzTheory) {
   RecordProperty("peak_force_error", std::to_string(r.peak_force / r.hertz_peak_force - 1));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Laws, NormalImpact,
-    ::testing::Values(Case{ContactLaw::hertz_mindlin, false, false},
-                      Case{ContactLaw::hertz_mindlin, true, false},
-                      Case{ContactLaw::hertz_mindlin, false, true},
-                      Case{ContactLaw::hertz_mindlin, true, true},
-                      Case{ContactLaw::linear, false, false},
-                      Case{ContactLaw::linear, true, true}),
-    [](const auto& param_info) {
-      const Case& c = param_info.param;
-      return std::string(contact_law_name(c.law)) + (c.sphere_on_sphere ? "_sphere" : "_wall") +
-             (c.adams_bashforth ? "_ab2" : "_verlet");
-    });
+INSTANTIATE_TEST_SUITE_P(Laws, NormalImpact,
+                         ::testing::Values(Case{ContactLaw::hertz_mindlin, false, false},
+                                           Case{ContactLaw::hertz_mindlin, true, false},
+                                           Case{ContactLaw::hertz_mindlin, false, true},
+                                           Case{ContactLaw::hertz_mindlin, true, true},
+                                           Case{ContactLaw::linear, false, false},
+                                           Case{ContactLaw::linear, true, true}),
+                         [](const auto& param_info) {
+                           const Case& c = param_info.param;
+                           return std::string(contact_law_name(c.law)) +
+                                  (c.sphere_on_sphere ? "_sphere" : "_wall") +
+                                  (c.adams_bashforth ? "_ab2" : "_verlet");
+                         });
 
 TEST(NormalImpact, DISABLED_ErrorsPrinted) {
   // Not a check: the measured numbers for docs/verification/dem.md.
@@ -112,8 +112,9 @@ TEST(NormalImpact, DISABLED_ErrorsPrinted) {
           s.steps_per_contact = steps;
           s.adams_bashforth = ab2;
           const auto r = run_impact(s);
-          std::printf("%s %s e=%.1f steps=%4.0f rel.err=%+.2e\n", std::string(contact_law_name(law)).c_str(),
-                      ab2 ? "AB2" : "VV ", e, steps, r.restitution / e - 1);
+          std::printf("%s %s e=%.1f steps=%4.0f rel.err=%+.2e\n",
+                      std::string(contact_law_name(law)).c_str(), ab2 ? "AB2" : "VV ", e, steps,
+                      r.restitution / e - 1);
         }
       }
     }

@@ -32,15 +32,17 @@ constexpr double kDegree = std::numbers::pi / 180;
 double mindlin_no_slip_tangential_restitution(double kappa) {
   double x = 0, v = 1, xi = 0, u = 1;
   auto ax = [](double xx) { return xx > 0 ? -xx * std::sqrt(xx) : 0.0; };
-  auto au = [&](double xx, double q) { return xx > 0 ? -3.5 * 1.5 * kappa * std::sqrt(xx) * q : 0.0; };
+  auto au = [&](double xx, double q) {
+    return xx > 0 ? -3.5 * 1.5 * kappa * std::sqrt(xx) * q : 0.0;
+  };
   const double h_max = 1e-4;
   while (true) {
     const double h = h_max * std::clamp(x / 0.05, 1e-3, 1.0);
     const double k1x = v, k1v = ax(x), k1q = u, k1u = au(x, xi);
-    const double k2x = v + 0.5 * h * k1v, k2v = ax(x + 0.5 * h * k1x),
-                 k2q = u + 0.5 * h * k1u, k2u = au(x + 0.5 * h * k1x, xi + 0.5 * h * k1q);
-    const double k3x = v + 0.5 * h * k2v, k3v = ax(x + 0.5 * h * k2x),
-                 k3q = u + 0.5 * h * k2u, k3u = au(x + 0.5 * h * k2x, xi + 0.5 * h * k2q);
+    const double k2x = v + 0.5 * h * k1v, k2v = ax(x + 0.5 * h * k1x), k2q = u + 0.5 * h * k1u,
+                 k2u = au(x + 0.5 * h * k1x, xi + 0.5 * h * k1q);
+    const double k3x = v + 0.5 * h * k2v, k3v = ax(x + 0.5 * h * k2x), k3q = u + 0.5 * h * k2u,
+                 k3u = au(x + 0.5 * h * k2x, xi + 0.5 * h * k2q);
     const double k4x = v + h * k3v, k4v = ax(x + h * k3x), k4q = u + h * k3u,
                  k4u = au(x + h * k3x, xi + h * k3q);
     const double xn = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);

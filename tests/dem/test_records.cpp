@@ -70,7 +70,8 @@ TEST(AnalyticParticles, FourImpactsPerStepAtMost) {
   particles::ParticleStore s;
   s.resize(7, true, true);
   const double a = 1e-3, d = 2 * a - 1e-7;
-  const Vec3 offsets[7] = {{0, 0, 0}, {d, 0, 0}, {-d, 0, 0}, {0, d, 0}, {0, -d, 0}, {0, 0, d}, {0, 0, -d}};
+  const Vec3 offsets[7] = {{0, 0, 0},  {d, 0, 0}, {-d, 0, 0}, {0, d, 0},
+                           {0, -d, 0}, {0, 0, d}, {0, 0, -d}};
   for (std::size_t i = 0; i < 7; ++i) {
     s.x[i] = offsets[i].x();
     s.y[i] = offsets[i].y();
@@ -89,7 +90,8 @@ TEST(FluxSurfaces, CountParticlesFallingThroughAPlane) {
   // it: 60 crossings against the upward normal, none along it; the crossing points lie on the
   // square and the velocities are those of free fall.
   FluxCounter counter;
-  counter.add_surface("outlet", rectangle_surface(Vec3(0, 0, 0), Vec3(0.05, 0, 0), Vec3(0, 0.05, 0)));
+  counter.add_surface("outlet",
+                      rectangle_surface(Vec3(0, 0, 0), Vec3(0.05, 0, 0), Vec3(0, 0.05, 0)));
   MaterialTable materials;
   materials.add(Material{}, PairProperties{});
   ContactModelSettings settings;
@@ -127,9 +129,9 @@ TEST(FluxSurfaces, CountParticlesFallingThroughAPlane) {
 TEST(ImpactWear, IsSpreadByTheShapeFunctions) {
   // One sphere hits a single triangle at a known point: ΔW = ρ d U_n / A (thesis Eq. A.3) goes
   // to the three nodes with the barycentric weights of the contact point.
-  auto surface = std::make_shared<TriangleSurface>(
-      std::vector<Vec3>{{0, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}},
-      std::vector<std::array<int, 3>>{{0, 1, 2}});
+  auto surface =
+      std::make_shared<TriangleSurface>(std::vector<Vec3>{{0, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}},
+                                        std::vector<std::array<int, 3>>{{0, 1, 2}});
   MaterialTable materials;
   materials.add(Material{"steel", 2e8, 0.3}, PairProperties{0.5, 0.3, 0.0});
   ContactModel model(materials, {});

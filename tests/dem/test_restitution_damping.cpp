@@ -43,8 +43,8 @@ TEST(RestitutionDamping, UndampedHertzDurationIsTheClosedForm) {
 TEST(RestitutionDamping, ClampedLinearDashpotMatchesTheClosedForm) {
   // The exit is interpolated (cubic Hermite) and RK4 is exact to ~h⁴: 1e-9 with margin.
   for (double beta : {0.02, 0.1, 0.3, 0.5, 0.65}) {
-    EXPECT_NEAR(restitution_of_damping(NormalLaw::linear, 2 * beta), clamped_linear_restitution(beta),
-                1e-9)
+    EXPECT_NEAR(restitution_of_damping(NormalLaw::linear, 2 * beta),
+                clamped_linear_restitution(beta), 1e-9)
         << "beta = " << beta;
   }
 }

@@ -34,18 +34,19 @@ struct EthierSteinman {
     if (time_factor.empty()) return constant_vector(0, 0, 0);
     EthierSteinman spatial{nu, "1", "0"};
     const auto U = spatial.velocity_text();
-    const std::string factor = fmt::format("(({}) + {:.17g}*(pi/2)^2*({}))", time_derivative, nu,
-                                           time_factor);
+    const std::string factor =
+        fmt::format("(({}) + {:.17g}*(pi/2)^2*({}))", time_derivative, nu, time_factor);
     return {Expression::parse(U[0] + "*" + factor), Expression::parse(U[1] + "*" + factor),
             Expression::parse(U[2] + "*" + factor)};
   }
   std::array<std::string, 3> velocity_text(double factor = 1.0) const {
     const std::string a = "(pi/4)", d = "(pi/2)";
     auto component = [&](const std::string& x, const std::string& y, const std::string& z) {
-      return fmt::format("{:.17g}*(-{a})*(exp({a}*{x})*sin({a}*{y} + {d}*{z}) + "
-                         "exp({a}*{z})*cos({a}*{x} + {d}*{y}))*{decay}",
-                         factor, fmt::arg("a", a), fmt::arg("d", d), fmt::arg("x", x),
-                         fmt::arg("y", y), fmt::arg("z", z), fmt::arg("decay", decay(1)));
+      return fmt::format(
+          "{:.17g}*(-{a})*(exp({a}*{x})*sin({a}*{y} + {d}*{z}) + "
+          "exp({a}*{z})*cos({a}*{x} + {d}*{y}))*{decay}",
+          factor, fmt::arg("a", a), fmt::arg("d", d), fmt::arg("x", x), fmt::arg("y", y),
+          fmt::arg("z", z), fmt::arg("decay", decay(1)));
     };
     return {component("x", "y", "z"), component("y", "z", "x"), component("z", "x", "y")};
   }
@@ -66,12 +67,12 @@ struct EthierSteinman {
   }
   Expression pressure() const {
     const std::string a = "(pi/4)", d = "(pi/2)";
-    return Expression::parse(fmt::format(
-        "-({a}^2/2)*(exp(2*{a}*x) + exp(2*{a}*y) + exp(2*{a}*z)"
-        " + 2*sin({a}*x + {d}*y)*cos({a}*z + {d}*x)*exp({a}*(y + z))"
-        " + 2*sin({a}*y + {d}*z)*cos({a}*x + {d}*y)*exp({a}*(z + x))"
-        " + 2*sin({a}*z + {d}*x)*cos({a}*y + {d}*z)*exp({a}*(x + y)))*{decay}",
-        fmt::arg("a", a), fmt::arg("d", d), fmt::arg("decay", decay(2))));
+    return Expression::parse(
+        fmt::format("-({a}^2/2)*(exp(2*{a}*x) + exp(2*{a}*y) + exp(2*{a}*z)"
+                    " + 2*sin({a}*x + {d}*y)*cos({a}*z + {d}*x)*exp({a}*(y + z))"
+                    " + 2*sin({a}*y + {d}*z)*cos({a}*x + {d}*y)*exp({a}*(z + x))"
+                    " + 2*sin({a}*z + {d}*x)*cos({a}*y + {d}*z)*exp({a}*(x + y)))*{decay}",
+                    fmt::arg("a", a), fmt::arg("d", d), fmt::arg("decay", decay(2))));
   }
 };
 

@@ -15,8 +15,9 @@ struct PointValues {
 
 // Fills `out` with the element matrix A_e and right-hand side b_e of one Picard iteration.
 template <int Dim>
-void reference_navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFields<Dim>& fields,
-                           const KernelSettings& settings, ElementSystem<Dim>& out) {
+void reference_navier_stokes_element(const ElementGeometry<Dim>& geometry,
+                                     const ElementFields<Dim>& fields,
+                                     const KernelSettings& settings, ElementSystem<Dim>& out) {
   constexpr int n = Dim + 1;
   constexpr int B = Dim + 1;
   constexpr int P = Dim;  // pressure component

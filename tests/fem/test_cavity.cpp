@@ -53,9 +53,10 @@ Deviation cavity(int reynolds, int cells) {
     d.u = std::max(d.u, std::abs(fem::sample_at(solver, at_u).velocity.x() - ghia.u[k]));
     d.v = std::max(d.v, std::abs(fem::sample_at(solver, at_v).velocity.y() - ghia.v[k]));
   }
-  std::printf("cavity Re = %d, %d x %d: max |u - u_Ghia| = %.4f, max |v - v_Ghia| = %.4f, "
-              "Picard %d\n",
-              reynolds, cells, cells, d.u, d.v, d.picard);
+  std::printf(
+      "cavity Re = %d, %d x %d: max |u - u_Ghia| = %.4f, max |v - v_Ghia| = %.4f, "
+      "Picard %d\n",
+      reynolds, cells, cells, d.u, d.v, d.picard);
   return d;
 }
 

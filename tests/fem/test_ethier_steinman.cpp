@@ -48,8 +48,9 @@ RunResult run(const riley::mesh::Mesh& mesh, const fem::testing::EthierSteinman&
   settings.body_force = exact.body_force();
   settings.picard_tolerance = 1e-9;
   settings.max_picard_iterations = 30;
-  settings.petsc_options = "-ksp_type gmres -ksp_gmres_restart 100 -ksp_rtol 1e-10 -pc_type ilu "
-                           "-pc_factor_mat_ordering_type rcm";
+  settings.petsc_options =
+      "-ksp_type gmres -ksp_gmres_restart 100 -ksp_rtol 1e-10 -pc_type ilu "
+      "-pc_factor_mat_ordering_type rcm";
   const auto u = exact.velocity();
   fem::FluidSolver solver(mesh, settings,
                           fem::testing::on_all_box_faces(3, fem::BoundaryType::velocity, u));
@@ -96,10 +97,11 @@ TEST(EthierSteinman, SpatialOrdersOnThreeMeshes) {
   auto order = [&](const double* e, int k) {
     return std::log(e[k] / e[k + 1]) / std::log(double(cells[k + 1]) / cells[k]);
   };
-  std::printf("Ethier-Steinman space: relative L2 errors u %.3e %.3e %.3e, p %.3e %.3e %.3e; "
-              "orders u %.2f %.2f, p %.2f %.2f\n",
-              velocity[0], velocity[1], velocity[2], pressure[0], pressure[1], pressure[2],
-              order(velocity, 0), order(velocity, 1), order(pressure, 0), order(pressure, 1));
+  std::printf(
+      "Ethier-Steinman space: relative L2 errors u %.3e %.3e %.3e, p %.3e %.3e %.3e; "
+      "orders u %.2f %.2f, p %.2f %.2f\n",
+      velocity[0], velocity[1], velocity[2], pressure[0], pressure[1], pressure[2],
+      order(velocity, 0), order(velocity, 1), order(pressure, 0), order(pressure, 1));
   EXPECT_GE(order(velocity, 1), 1.8);
   EXPECT_GE(order(pressure, 1), 1.2);
 }
@@ -114,9 +116,10 @@ TEST(EthierSteinman, BossakIsSecondOrderInTime) {
     const double d12 = velocity_difference(mesh, r1, r2);
     const double d24 = velocity_difference(mesh, r2, r4);
     const double order = std::log2(d12 / d24);
-    std::printf("Ethier-Steinman time (%s start): |u(dt) - u(dt/2)| = %.3e, |u(dt/2) - u(dt/4)| "
-                "= %.3e, order %.2f\n",
-                exact_acceleration ? "exact-acceleration" : "backward-Euler", d12, d24, order);
+    std::printf(
+        "Ethier-Steinman time (%s start): |u(dt) - u(dt/2)| = %.3e, |u(dt/2) - u(dt/4)| "
+        "= %.3e, order %.2f\n",
+        exact_acceleration ? "exact-acceleration" : "backward-Euler", d12, d24, order);
     EXPECT_NEAR(order, 2.0, 0.2);
   }
 }

@@ -1,6 +1,6 @@
 // Unit tests of the fluid solver's building blocks: τ definitions, Bossak coefficients,
-// quadrature, the sparsity pattern, the assembly partition, the expression evaluator, rheology and the
-// element kernel's Galerkin blocks against hand-computed P1 matrices.
+// quadrature, the sparsity pattern, the assembly partition, the expression evaluator, rheology and
+// the element kernel's Galerkin blocks against hand-computed P1 matrices.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,9 +15,9 @@
 #include "fem/rheology.hpp"
 #include "fem/sparse_matrix.hpp"
 #include "fem/stabilization.hpp"
-#include "reference_kernel.hpp"
 #include "mesh/box_mesh.hpp"
 #include "mesh/simplex_geometry.hpp"
+#include "reference_kernel.hpp"
 
 namespace fem = riley::fem;
 using riley::Mat3;
@@ -159,7 +159,6 @@ TEST(SparsePattern, BlockEntriesMatchColumnsAndElementLookups) {
   }
 }
 
-
 TEST(Expression, EvaluatesArithmeticFunctionsAndVariables) {
   const auto e = fem::Expression::parse("4*0.3*y*(0.41-y)/0.41^2");
   EXPECT_NEAR(e.evaluate(0, 0.205, 0, 0), 0.3, 1e-15);
@@ -241,9 +240,9 @@ TEST(Kernel, MassDifferenceIsTheConsistentP1MassMatrix) {
         for (int j = 0; j < 4; ++j) {
           const double expected =
               (i == j && i < 3) ? 7.0 * g.volume * (a == b ? 2.0 : 1.0) / 20.0 : 0.0;
-          EXPECT_NEAR(with_mass.matrix(a * 4 + i, b * 4 + j) -
-                          without_mass.matrix(a * 4 + i, b * 4 + j),
-                      expected, 1e-13);
+          EXPECT_NEAR(
+              with_mass.matrix(a * 4 + i, b * 4 + j) - without_mass.matrix(a * 4 + i, b * 4 + j),
+              expected, 1e-13);
         }
       }
     }
@@ -310,7 +309,7 @@ TEST(Kernel, StabilizationVanishesForAnExactLinearSolution) {
     fem::ElementSystem<3> s;
     fem::navier_stokes_element<3>(g, f, k, s);
     Eigen::Matrix<double, 16, 1> r = s.rhs;  // r = b − A U (loop: GCC 12 warns inside Eigen's
-    for (int row = 0; row < 16; ++row) {      // AVX-512 GEMV with -march=native)
+    for (int row = 0; row < 16; ++row) {     // AVX-512 GEMV with -march=native)
       for (int col = 0; col < 16; ++col) r(row) -= s.matrix(row, col) * U(col);
     }
     return r;
@@ -355,7 +354,8 @@ void compare_with_reference(const fem::KernelSettings& settings, unsigned seed) 
   f.body_force.setRandom();
   f.momentum_projection.setRandom();
   f.mass_projection.setRandom();
-  f.fluid_fraction = 0.7 * decltype(f.fluid_fraction)::Ones() + 0.2 * decltype(f.fluid_fraction)::Random();
+  f.fluid_fraction =
+      0.7 * decltype(f.fluid_fraction)::Ones() + 0.2 * decltype(f.fluid_fraction)::Random();
   f.fluid_fraction_rate = 0.3;
   f.viscosity = 0.02;
   std::vector<double> subscale(fem::degree2_rule<Dim>().size() * Dim);

@@ -35,7 +35,7 @@ std::string square_msh(bool invert_one) {
   std::string walls, lid, triangles;
   int tag = 1, wall_count = 0, lid_count = 0, triangle_count = 0;
   for (int k = 0; k < kCells; ++k) {
-    walls += fmt::format("{} {} {}\n", tag++, node(k, 0), node(k + 1, 0));           // bottom
+    walls += fmt::format("{} {} {}\n", tag++, node(k, 0), node(k + 1, 0));            // bottom
     walls += fmt::format("{} {} {}\n", tag++, node(kCells, k), node(kCells, k + 1));  // right
     walls += fmt::format("{} {} {}\n", tag++, node(0, k + 1), node(0, k));            // left
     wall_count += 3;
@@ -47,9 +47,12 @@ std::string square_msh(bool invert_one) {
   for (int j = 0; j < kCells; ++j) {
     for (int i = 0; i < kCells; ++i) {
       const bool flip = invert_one && triangle_count == 0;
-      triangles += flip ? fmt::format("{} {} {} {}\n", tag++, node(i, j), node(i + 1, j + 1), node(i + 1, j))
-                        : fmt::format("{} {} {} {}\n", tag++, node(i, j), node(i + 1, j), node(i + 1, j + 1));
-      triangles += fmt::format("{} {} {} {}\n", tag++, node(i, j), node(i + 1, j + 1), node(i, j + 1));
+      triangles +=
+          flip
+              ? fmt::format("{} {} {} {}\n", tag++, node(i, j), node(i + 1, j + 1), node(i + 1, j))
+              : fmt::format("{} {} {} {}\n", tag++, node(i, j), node(i + 1, j), node(i + 1, j + 1));
+      triangles +=
+          fmt::format("{} {} {} {}\n", tag++, node(i, j), node(i + 1, j + 1), node(i, j + 1));
       triangle_count += 2;
     }
   }
@@ -115,8 +118,8 @@ RunResult run_case(const fs::path& dir, const std::string& name, const std::stri
 class FluidBadInput : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fem::testing::scratch_dir(
-        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fem::testing::scratch_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
     good_mesh_ = dir_ / "square.msh";
     std::ofstream(good_mesh_) << square_msh(false);
   }
@@ -150,7 +153,8 @@ TEST_F(FluidBadInput, ABoundaryTheMeshDoesNotHaveIsNamedBeforeSolving) {
 
 TEST_F(FluidBadInput, AMeshBoundaryWithoutConditionIsNamed) {
   std::string text = cavity_case(good_mesh_);
-  text.replace(text.find("[fluid.boundaries.walls]"), std::string("[fluid.boundaries.walls]\ntype = \"no_slip\"\n").size(), "");
+  text.replace(text.find("[fluid.boundaries.walls]"),
+               std::string("[fluid.boundaries.walls]\ntype = \"no_slip\"\n").size(), "");
   const RunResult r = run_case(dir_, "missing_condition", text);
   EXPECT_EQ(r.status, 1) << r.log;
   EXPECT_NE(r.log.find("the mesh boundary 'walls' has no condition"), std::string::npos) << r.log;
@@ -179,8 +183,8 @@ TEST_F(FluidBadInput, AnInvertedTriangleIsRejected) {
 TEST_F(FluidBadInput, AFailingStepStopsAndKeepsTheLastGoodOutput) {
   // The body force sqrt(0.25 − t) is finite up to t = 0.25 and NaN after: steps 1 and 2
   // (t = 0.1, 0.2) converge, step 3 (t = 0.3) has a non-finite residual.
-  const std::string text = cavity_case(good_mesh_, "") +
-                           "\n[fluid.body_force]\nx = \"sqrt(0.25 - t)\"\n";
+  const std::string text =
+      cavity_case(good_mesh_, "") + "\n[fluid.body_force]\nx = \"sqrt(0.25 - t)\"\n";
   const RunResult r = run_case(dir_, "diverging", text);
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_NE(r.log.find("step 3 (t = 0.3"), std::string::npos) << r.log;

@@ -49,8 +49,8 @@ void check_linear_solution(const LinearCase& c) {
   const auto p = fem::Expression::parse("x - y + 2*z");
   riley::mesh::BoxSpec spec;
   spec.cells = {6, 5, 4};
-  spec.split = c.dimension == 2 ? riley::mesh::BoxSplit::right_diagonal
-                                : riley::mesh::BoxSplit::kuhn_six;
+  spec.split =
+      c.dimension == 2 ? riley::mesh::BoxSplit::right_diagonal : riley::mesh::BoxSplit::kuhn_six;
   spec.jitter = 0.2;  // irregular elements: nothing relies on mesh symmetry
   const auto mesh = riley::mesh::make_box_mesh(spec);
   fem::FluidSettings settings = fem::testing::newtonian(nu, rho);
@@ -66,10 +66,10 @@ void check_linear_solution(const LinearCase& c) {
     settings.anderson_depth = 5;
     settings.max_picard_iterations = 150;
   }
-  settings.petsc_options = "-ksp_type gmres -pc_type lu -pc_factor_shift_type nonzero -ksp_rtol 1e-13";
-  fem::FluidSolver solver(mesh, settings,
-                          fem::testing::on_all_box_faces(c.dimension, fem::BoundaryType::velocity,
-                                                         u));
+  settings.petsc_options =
+      "-ksp_type gmres -pc_type lu -pc_factor_shift_type nonzero -ksp_rtol 1e-13";
+  fem::FluidSolver solver(
+      mesh, settings, fem::testing::on_all_box_faces(c.dimension, fem::BoundaryType::velocity, u));
   // Steady: start from rest (the Dirichlet data only), so that Picard has work to do.
   if (c.transient) {
     solver.set_initial_velocity(u);
@@ -101,7 +101,8 @@ void check_slip_and_traction(int dimension) {
   settings.steady = true;
   settings.picard_tolerance = 1e-11;
   settings.max_picard_iterations = 40;
-  settings.petsc_options = "-ksp_type gmres -pc_type lu -pc_factor_shift_type nonzero -ksp_rtol 1e-13";
+  settings.petsc_options =
+      "-ksp_type gmres -pc_type lu -pc_factor_shift_type nonzero -ksp_rtol 1e-13";
   const auto u = vector_expression("1", "0", "0");
   const auto p = fem::Expression::parse("3");
   std::vector<fem::BoundaryCondition> bcs = {
@@ -115,8 +116,8 @@ void check_slip_and_traction(int dimension) {
   }
   riley::mesh::BoxSpec spec;
   spec.cells = {6, 5, 4};
-  spec.split = dimension == 2 ? riley::mesh::BoxSplit::right_diagonal
-                              : riley::mesh::BoxSplit::kuhn_six;
+  spec.split =
+      dimension == 2 ? riley::mesh::BoxSplit::right_diagonal : riley::mesh::BoxSplit::kuhn_six;
   spec.jitter = 0.2;
   const auto mesh = riley::mesh::make_box_mesh(spec);
   fem::FluidSolver solver(mesh, settings, bcs);
@@ -133,15 +134,37 @@ void check_slip_and_traction(int dimension) {
 
 }  // namespace
 
-TEST(SlipAndTraction, UniformFlow2D) { check_slip_and_traction(2); }
-TEST(SlipAndTraction, UniformFlow3D) { check_slip_and_traction(3); }
+TEST(SlipAndTraction, UniformFlow2D) {
+  check_slip_and_traction(2);
+}
+TEST(SlipAndTraction, UniformFlow3D) {
+  check_slip_and_traction(3);
+}
 
-TEST(LinearSolution, SteadyAsgs2D) { check_linear_solution({2, fem::Stabilization::asgs, false, false}); }
-TEST(LinearSolution, SteadyOss2D) { check_linear_solution({2, fem::Stabilization::oss, false, false}); }
-TEST(LinearSolution, SteadyAsgs3D) { check_linear_solution({3, fem::Stabilization::asgs, false, false}); }
-TEST(LinearSolution, SteadyOss3D) { check_linear_solution({3, fem::Stabilization::oss, false, false}); }
-TEST(LinearSolution, TransientAsgs2D) { check_linear_solution({2, fem::Stabilization::asgs, false, true}); }
-TEST(LinearSolution, TransientOss3D) { check_linear_solution({3, fem::Stabilization::oss, false, true}); }
-TEST(LinearSolution, TransientDynamicAsgs2D) { check_linear_solution({2, fem::Stabilization::asgs, true, true}); }
-TEST(LinearSolution, TransientDynamicAsgs3D) { check_linear_solution({3, fem::Stabilization::asgs, true, true}); }
-TEST(LinearSolution, TransientDynamicOss2D) { check_linear_solution({2, fem::Stabilization::oss, true, true}); }
+TEST(LinearSolution, SteadyAsgs2D) {
+  check_linear_solution({2, fem::Stabilization::asgs, false, false});
+}
+TEST(LinearSolution, SteadyOss2D) {
+  check_linear_solution({2, fem::Stabilization::oss, false, false});
+}
+TEST(LinearSolution, SteadyAsgs3D) {
+  check_linear_solution({3, fem::Stabilization::asgs, false, false});
+}
+TEST(LinearSolution, SteadyOss3D) {
+  check_linear_solution({3, fem::Stabilization::oss, false, false});
+}
+TEST(LinearSolution, TransientAsgs2D) {
+  check_linear_solution({2, fem::Stabilization::asgs, false, true});
+}
+TEST(LinearSolution, TransientOss3D) {
+  check_linear_solution({3, fem::Stabilization::oss, false, true});
+}
+TEST(LinearSolution, TransientDynamicAsgs2D) {
+  check_linear_solution({2, fem::Stabilization::asgs, true, true});
+}
+TEST(LinearSolution, TransientDynamicAsgs3D) {
+  check_linear_solution({3, fem::Stabilization::asgs, true, true});
+}
+TEST(LinearSolution, TransientDynamicOss2D) {
+  check_linear_solution({2, fem::Stabilization::oss, true, true});
+}

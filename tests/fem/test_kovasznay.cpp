@@ -7,8 +7,8 @@
 // ≥ 1.8 (velocity) and ≥ 1.2 (pressure); P1/P1 with VMS stabilization is second order in the
 // velocity, and ≥ 1.5 in the pressure. ASGS uses the default projected-stress viscous term
 // (without it the velocity order is 1.64–1.69 on these meshes: docs/verification/fluid.md).
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
@@ -31,8 +31,8 @@ Result kovasznay(int cells, fem::Stabilization stabilization) {
   const double pi = std::numbers::pi;
   const double lambda = re / 2.0 - std::sqrt(re * re / 4.0 + 4.0 * pi * pi);
   const std::string l = fmt::format("({:.17g})", lambda);
-  const auto u = fem::testing::vector_expression(
-      "1 - exp(" + l + "*x)*cos(2*pi*y)", l + "/(2*pi)*exp(" + l + "*x)*sin(2*pi*y)");
+  const auto u = fem::testing::vector_expression("1 - exp(" + l + "*x)*cos(2*pi*y)",
+                                                 l + "/(2*pi)*exp(" + l + "*x)*sin(2*pi*y)");
   const auto p = fem::Expression::parse("(1 - exp(2*" + l + "*x))/2");
   riley::mesh::BoxSpec spec;
   spec.cells = {cells, 4 * cells / 3, 1};
@@ -52,8 +52,8 @@ Result kovasznay(int cells, fem::Stabilization stabilization) {
     settings.anderson_depth = 5;
     settings.max_picard_iterations = 150;
   }
-  fem::FluidSolver solver(
-      mesh, settings, fem::testing::on_all_box_faces(2, fem::BoundaryType::velocity, u));
+  fem::FluidSolver solver(mesh, settings,
+                          fem::testing::on_all_box_faces(2, fem::BoundaryType::velocity, u));
   const auto report = solver.solve_steady();
   EXPECT_TRUE(report.converged);
   const auto e = fem::solution_errors(solver, u, p, 0.0, true);
@@ -66,18 +66,23 @@ void check_orders(fem::Stabilization stabilization) {
   const Result fine = kovasznay(48, stabilization);
   const double velocity_order = std::log2(medium.velocity / fine.velocity);
   const double pressure_order = std::log2(medium.pressure / fine.pressure);
-  std::printf("Kovasznay %s: velocity L2 %.3e %.3e %.3e, pressure L2 %.3e %.3e %.3e, "
-              "orders %.2f %.2f (u) %.2f %.2f (p), Picard %d %d %d\n",
-              stabilization == fem::Stabilization::asgs ? "ASGS" : "OSS", coarse.velocity,
-              medium.velocity, fine.velocity, coarse.pressure, medium.pressure, fine.pressure,
-              std::log2(coarse.velocity / medium.velocity), velocity_order,
-              std::log2(coarse.pressure / medium.pressure), pressure_order, coarse.picard,
-              medium.picard, fine.picard);
+  std::printf(
+      "Kovasznay %s: velocity L2 %.3e %.3e %.3e, pressure L2 %.3e %.3e %.3e, "
+      "orders %.2f %.2f (u) %.2f %.2f (p), Picard %d %d %d\n",
+      stabilization == fem::Stabilization::asgs ? "ASGS" : "OSS", coarse.velocity, medium.velocity,
+      fine.velocity, coarse.pressure, medium.pressure, fine.pressure,
+      std::log2(coarse.velocity / medium.velocity), velocity_order,
+      std::log2(coarse.pressure / medium.pressure), pressure_order, coarse.picard, medium.picard,
+      fine.picard);
   EXPECT_GE(velocity_order, 1.8);
   EXPECT_GE(pressure_order, 1.2);
 }
 
 }  // namespace
 
-TEST(Kovasznay, AsgsConvergesAtOptimalOrders) { check_orders(fem::Stabilization::asgs); }
-TEST(Kovasznay, OssConvergesAtOptimalOrders) { check_orders(fem::Stabilization::oss); }
+TEST(Kovasznay, AsgsConvergesAtOptimalOrders) {
+  check_orders(fem::Stabilization::asgs);
+}
+TEST(Kovasznay, OssConvergesAtOptimalOrders) {
+  check_orders(fem::Stabilization::oss);
+}

@@ -7,8 +7,8 @@
 // γ̇₀ = 1e-4 1/s (Eq. 4.106) changes the exact profile by ~ y₀ γ̇₀ ~ 1e-7 m/s
 // (y₀ = K γ̇₀^{1/2}/(ρG) = 5e-3 m), far below the discretization errors measured here.
 // Three jittered meshes: observed L² orders ≥ 1.8 (velocity) and ≥ 1.2 (pressure).
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 
@@ -70,12 +70,12 @@ TEST(PowerLawPoiseuille, ShearThinningProfileConvergesAtOptimalOrders) {
   const Result r32 = power_law_channel(32, 0.5);
   const double velocity_order = std::log2(r16.velocity / r32.velocity);
   const double pressure_order = std::log2(r16.pressure / r32.pressure);
-  std::printf("power law n = 0.5: relative L2 errors u %.3e %.3e %.3e, p %.3e %.3e %.3e; orders "
-              "u %.2f %.2f, p %.2f %.2f; Picard %d %d %d\n",
-              r8.velocity, r16.velocity, r32.velocity, r8.pressure, r16.pressure, r32.pressure,
-              std::log2(r8.velocity / r16.velocity), velocity_order,
-              std::log2(r8.pressure / r16.pressure), pressure_order, r8.picard, r16.picard,
-              r32.picard);
+  std::printf(
+      "power law n = 0.5: relative L2 errors u %.3e %.3e %.3e, p %.3e %.3e %.3e; orders "
+      "u %.2f %.2f, p %.2f %.2f; Picard %d %d %d\n",
+      r8.velocity, r16.velocity, r32.velocity, r8.pressure, r16.pressure, r32.pressure,
+      std::log2(r8.velocity / r16.velocity), velocity_order, std::log2(r8.pressure / r16.pressure),
+      pressure_order, r8.picard, r16.picard, r32.picard);
   EXPECT_GE(velocity_order, 1.8);
   EXPECT_GE(pressure_order, 1.2);
 }

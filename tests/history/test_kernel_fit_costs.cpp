@@ -60,7 +60,8 @@ TEST(KernelFitCosts, QuadraticFormsMatchClosedForms) {
       EXPECT_NEAR(static_cast<double>(i2t.linear(i)), q.linear[i], 1e-14 * std::abs(q.linear[i]));
       for (int j = 0; j < m; ++j) {
         const double reference = q.matrix[static_cast<std::size_t>(i * m + j)];
-        EXPECT_NEAR(static_cast<double>(i2t.matrix(i, j)), reference, 1e-14 * std::abs(reference) + 1e-300);
+        EXPECT_NEAR(static_cast<double>(i2t.matrix(i, j)), reference,
+                    1e-14 * std::abs(reference) + 1e-300);
       }
     }
   }
@@ -94,11 +95,15 @@ TEST(KernelFitCosts, QuadraticFormsMatchQuadratureForWideTables) {
   const LD e1 = static_cast<LD>(kernel_error(k, 1.0));
   i2 += e1 * e1 + 1.0L / (8.0L * far * far);
   i2t += e1 * e1 + 1.0L / (4.0L * far);
-  const LD form_i2 = quadratic_form_value(tail_quadratic_form(SmoothKernelCost::i2, k.t_normalized), vec(k.a));
-  const LD form_i2t = quadratic_form_value(tail_quadratic_form(SmoothKernelCost::i2t, k.t_normalized), vec(k.a));
+  const LD form_i2 =
+      quadratic_form_value(tail_quadratic_form(SmoothKernelCost::i2, k.t_normalized), vec(k.a));
+  const LD form_i2t =
+      quadratic_form_value(tail_quadratic_form(SmoothKernelCost::i2t, k.t_normalized), vec(k.a));
   // Long double everywhere: both sides are good to ~1e-17 absolute; the costs are ~1e-3.
-  EXPECT_NEAR(static_cast<double>(form_i2), static_cast<double>(i2), 1e-14 * static_cast<double>(i2));
-  EXPECT_NEAR(static_cast<double>(form_i2t), static_cast<double>(i2t), 1e-14 * static_cast<double>(i2t));
+  EXPECT_NEAR(static_cast<double>(form_i2), static_cast<double>(i2),
+              1e-14 * static_cast<double>(i2));
+  EXPECT_NEAR(static_cast<double>(form_i2t), static_cast<double>(i2t),
+              1e-14 * static_cast<double>(i2t));
 }
 
 // The I_2 cross integral switches to the asymptotic series of erfc at λ = 200 (t̃ = 1/400):
@@ -112,7 +117,9 @@ TEST(KernelFitCosts, I2CrossIntegralAcrossTheSeriesSwitch) {
     const LD k = std::exp(0.5L * (1.0L - 1.0L / t)) / std::sqrt(static_cast<LD>(t));
     const LD q = 0.5L * std::sqrt(std::numbers::e_v<LD>) / (t * std::sqrt(static_cast<LD>(t)));
     const LD integral = testing::integrate(
-        [&](LD tau) { return 0.5L / (tau * std::sqrt(tau)) * std::exp(-static_cast<LD>(lambda) * tau); },
+        [&](LD tau) {
+          return 0.5L / (tau * std::sqrt(tau)) * std::exp(-static_cast<LD>(lambda) * tau);
+        },
         1.0L, 1.0L + 60.0L / lambda, 60, 20);
     const LD expected = 2.0L * (k + q * integral);
     // mpmath (40 digits) gives B = 3.7027899305074444e-85 at λ = 199, 5.0364232490945780e-86 at
@@ -135,18 +142,21 @@ TEST(KernelFitCosts, SmoothGradientsMatchFiniteDifferences) {
       EXPECT_NEAR(g.value, static_cast<double>(quadratic_form_value(form, a)), 1e-18);
       const double h = 1e-6;
       double scale = 0.0;
-      for (Eigen::Index i = 0; i < a.size(); ++i) scale = std::max({scale, std::abs(g.weights(i)), std::abs(g.log_times(i))});
+      for (Eigen::Index i = 0; i < a.size(); ++i)
+        scale = std::max({scale, std::abs(g.weights(i)), std::abs(g.log_times(i))});
       for (Eigen::Index i = 0; i < a.size(); ++i) {
         Eigen::VectorXd ap = a, am = a;
         ap(i) += h;
         am(i) -= h;
-        const long double da = (quadratic_form_value(form, ap) - quadratic_form_value(form, am)) / (2 * h);
+        const long double da =
+            (quadratic_form_value(form, ap) - quadratic_form_value(form, am)) / (2 * h);
         EXPECT_NEAR(g.weights(i), static_cast<double>(da), 1e-7 * scale + 5e-13) << "a_" << i;
         std::vector<double> tp = k.t_normalized, tm = k.t_normalized;
         tp[static_cast<std::size_t>(i)] *= std::exp(h);
         tm[static_cast<std::size_t>(i)] *= std::exp(-h);
         const long double ds = (quadratic_form_value(tail_quadratic_form(cost, tp, false), a) -
-                                quadratic_form_value(tail_quadratic_form(cost, tm, false), a)) / (2 * h);
+                                quadratic_form_value(tail_quadratic_form(cost, tm, false), a)) /
+                               (2 * h);
         EXPECT_NEAR(g.log_times(i), static_cast<double>(ds), 1e-7 * scale + 5e-13) << "ln t_" << i;
       }
     }
@@ -161,7 +171,8 @@ TEST(KernelFitCosts, FastI1MatchesTheBound) {
   tables.push_back(wide_table());
   for (const KernelTable& k : tables) {
     const double bound = i1_bound(k).value;
-    EXPECT_NEAR(i1_cost(vec(k.a), vec(k.t_normalized)), bound, 1e-12 * bound) << k.name << " m " << k.size();
+    EXPECT_NEAR(i1_cost(vec(k.a), vec(k.t_normalized)), bound, 1e-12 * bound)
+        << k.name << " m " << k.size();
     const I1CostGradient g = i1_cost_gradient(vec(k.a), vec(k.t_normalized));
     EXPECT_NEAR(g.value, bound, 1e-12 * bound);
     EXPECT_EQ(static_cast<std::size_t>(g.extrema), i1_bound(k).extrema.size());
@@ -172,7 +183,8 @@ TEST(KernelFitCosts, FastI1MatchesTheBound) {
 // where I_1 is differentiable (e_K(1) clearly ≠ 0: the weights scaled by 0.97 and 1.03).
 TEST(KernelFitCosts, I1GradientMatchesFiniteDifferences) {
   for (const double scale_a : {0.97, 1.03}) {
-    for (const KernelTable& reference : {kernel_table("I1", 3), kernel_table("I2t", 8), wide_table()}) {
+    for (const KernelTable& reference :
+         {kernel_table("I1", 3), kernel_table("I2t", 8), wide_table()}) {
       KernelTable scaled = reference;
       for (double& w : scaled.a) w *= scale_a;
       // Away from the kink by far more than the difference step below.
@@ -204,7 +216,8 @@ TEST(KernelFitCosts, WindowTermCanBeOmitted) {
   I1CostSettings settings;
   settings.window_term = WindowTerm::omitted;
   const I1Bound bound = i1_bound(k);
-  EXPECT_NEAR(i1_cost(vec(k.a), vec(k.t_normalized), settings), bound.variation, 1e-12 * bound.value);
+  EXPECT_NEAR(i1_cost(vec(k.a), vec(k.t_normalized), settings), bound.variation,
+              1e-12 * bound.value);
   settings.window_term = WindowTerm::included;
   settings.window_smoothing = 1e-3;
   // √(e² + ε²) − |e| ∈ (0, ε].

@@ -32,9 +32,17 @@ double golden_minimum(const std::function<double(double)>& f, double low, double
   double fc = f(c), fd = f(d);
   while (high - low > 1e-10) {
     if (fc < fd) {
-      high = d; d = c; fd = fc; c = high - ratio * (high - low); fc = f(c);
+      high = d;
+      d = c;
+      fd = fc;
+      c = high - ratio * (high - low);
+      fc = f(c);
     } else {
-      low = c; c = d; fc = fd; d = low + ratio * (high - low); fd = f(d);
+      low = c;
+      c = d;
+      fc = fd;
+      d = low + ratio * (high - low);
+      fd = f(d);
     }
   }
   return 0.5 * (low + high);
@@ -55,8 +63,10 @@ TEST(KernelFitFits, I2tReproducesTableF2) {
     EXPECT_LE(fit.cost_value, i2t_cost(published) * (1.0 + 1e-12));
     for (int i = 0; i < m; ++i) {
       const auto ui = static_cast<std::size_t>(i);
-      EXPECT_NEAR(fit.table.a[ui], published.a[ui], 1e-9 * published.a[ui]) << "m " << m << " a_" << i;
-      EXPECT_NEAR(fit.table.t_normalized[ui], published.t_normalized[ui], 1e-9 * published.t_normalized[ui])
+      EXPECT_NEAR(fit.table.a[ui], published.a[ui], 1e-9 * published.a[ui])
+          << "m " << m << " a_" << i;
+      EXPECT_NEAR(fit.table.t_normalized[ui], published.t_normalized[ui],
+                  1e-9 * published.t_normalized[ui])
           << "m " << m << " t_" << i;
     }
     EXPECT_NEAR(fit.bound_i1, i1_bound(fit.table).value, 1e-15);
@@ -151,7 +161,8 @@ TEST(KernelFitFits, I2OneExponentialMatchesScan) {
     const double a = std::clamp(-beta / (2.0 * gamma), 0.0, 1.0);
     return std::pair{a, i2_cost(KernelTable{"s", {a}, {t}})};
   };
-  const double log_t = golden_minimum([&](double x) { return best_for(x).second; }, std::log(0.1), std::log(10.0));
+  const double log_t =
+      golden_minimum([&](double x) { return best_for(x).second; }, std::log(0.1), std::log(10.0));
   const KernelFit fit = fit_kernel(settings_for(KernelFitCost::i2, 1));
   // The quadratic's coefficients from differences lose ~1e-15/0.25 in γ: a to ~1e-13.
   EXPECT_NEAR(fit.table.a[0], best_for(log_t).first, 1e-6);
@@ -176,13 +187,16 @@ TEST(KernelFitFits, I2tHWithVanHinsbergTimes) {
   const QuadraticCost q = i2t_quadratic_form(fit.table.t_normalized);
   for (int i = 0; i < 10; ++i) {
     double gradient = -q.linear[static_cast<std::size_t>(i)];
-    for (int j = 0; j < 10; ++j) gradient += q.matrix[static_cast<std::size_t>(i * 10 + j)] * fit.table.a[static_cast<std::size_t>(j)];
+    for (int j = 0; j < 10; ++j)
+      gradient +=
+          q.matrix[static_cast<std::size_t>(i * 10 + j)] * fit.table.a[static_cast<std::size_t>(j)];
     EXPECT_GT(fit.table.a[static_cast<std::size_t>(i)], 0.0);
     EXPECT_LT(fit.table.a[static_cast<std::size_t>(i)], 1.0);
     // Interior optimum: ∂I/∂a_i = 0 in the history module's double form (measured max 4e-16;
     // |b| ~ 1): asserted 1e-13.
     EXPECT_NEAR(gradient, 0.0, 1e-13) << "a_" << i;
-    EXPECT_NEAR(fit.table.a[static_cast<std::size_t>(i)], paper.a[static_cast<std::size_t>(i)], 3e-3);
+    EXPECT_NEAR(fit.table.a[static_cast<std::size_t>(i)], paper.a[static_cast<std::size_t>(i)],
+                3e-3);
   }
   EXPECT_LE(fit.cost_value, i2t_cost(paper));
   EXPECT_NEAR(fit.cost_value, i2t_cost(fit.table), 1e-15);

@@ -31,8 +31,10 @@ Eigen::VectorXd enumerate_box_qp(const Eigen::MatrixXd& A, const Eigen::VectorXd
     std::vector<int> free;
     int code = p;
     for (int i = 0; i < n; ++i, code /= 3) {
-      if (code % 3 == 0) free.push_back(i);
-      else x(i) = code % 3 == 1 ? lo(i) : hi(i);
+      if (code % 3 == 0)
+        free.push_back(i);
+      else
+        x(i) = code % 3 == 1 ? lo(i) : hi(i);
     }
     if (!free.empty()) {
       const int f = static_cast<int>(free.size());
@@ -63,7 +65,8 @@ TEST(KernelFitSolvers, BoxQpMatchesEnumeration) {
   for (int trial = 0; trial < 40; ++trial) {
     const int n = 1 + trial % 6;
     Eigen::MatrixXd g(n, n);
-    for (int i = 0; i < n; ++i) for (int j = 0; j < n; ++j) g(i, j) = random.normal();
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) g(i, j) = random.normal();
     const Eigen::MatrixXd A = g * g.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
     Eigen::VectorXd b(n), lo(n), hi(n);
     for (int i = 0; i < n; ++i) {
@@ -106,13 +109,15 @@ TEST(KernelFitSolvers, QuasiNewtonRosenbrock) {
   QuasiNewtonSettings settings;
   settings.gradient_tolerance = 0.0;  // run until no descent step remains
   settings.value_tolerance = 0.0;
-  const QuasiNewtonResult free = minimize_bounded_quasi_newton(rosenbrock, start, -inf, inf, settings);
+  const QuasiNewtonResult free =
+      minimize_bounded_quasi_newton(rosenbrock, start, -inf, inf, settings);
   // Unconstrained minimum (1, 1); L-BFGS reaches it to ~√ε in the narrow valley.
   EXPECT_NEAR(free.x(0), 1.0, 1e-7);
   EXPECT_NEAR(free.x(1), 1.0, 1e-7);
   // With x ≤ 0.5 the minimum is on the bound: x = 0.5, y = x² = 0.25 (∂f/∂y = 0), ∂f/∂x < 0.
   const Eigen::VectorXd upper = (Eigen::VectorXd(2) << 0.5, 10.0).finished();
-  const QuasiNewtonResult bounded = minimize_bounded_quasi_newton(rosenbrock, start, -inf, upper, settings);
+  const QuasiNewtonResult bounded =
+      minimize_bounded_quasi_newton(rosenbrock, start, -inf, upper, settings);
   EXPECT_EQ(bounded.x(0), 0.5);
   EXPECT_NEAR(bounded.x(1), 0.25, 1e-8);
   EXPECT_NEAR(bounded.value, 0.25, 1e-14);
@@ -124,7 +129,8 @@ TEST(KernelFitSolvers, QuasiNewtonMatchesBoxQp) {
   FitRandom random(3);
   const int n = 10;
   Eigen::MatrixXd g(n, n);
-  for (int i = 0; i < n; ++i) for (int j = 0; j < n; ++j) g(i, j) = random.normal();
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) g(i, j) = random.normal();
   const Eigen::MatrixXd A = g * g.transpose() + Eigen::MatrixXd::Identity(n, n);
   Eigen::VectorXd b(n);
   for (int i = 0; i < n; ++i) b(i) = 4.0 * random.normal();
@@ -151,13 +157,15 @@ TEST(KernelFitSolvers, NelderMeadToleratesKinks) {
     return 2.0 * std::abs(x(0) - 1.0) + std::abs(x(1) + 2.0) + (x(0) - x(1)) * (x(0) - x(1)) / 10.0;
   };
   const Eigen::VectorXd inf = Eigen::VectorXd::Constant(2, std::numeric_limits<double>::infinity());
-  const NelderMeadResult r = minimize_nelder_mead(f, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Constant(2, 0.5), -inf, inf);
+  const NelderMeadResult r = minimize_nelder_mead(f, Eigen::VectorXd::Zero(2),
+                                                  Eigen::VectorXd::Constant(2, 0.5), -inf, inf);
   EXPECT_NEAR(r.x(0), 1.0, 1e-9);
   EXPECT_NEAR(r.x(1), -2.0, 1e-9);
   EXPECT_NEAR(r.value, 0.9, 1e-12);
   // Bounded: y ≥ −1 makes the bound active; then x minimizes 2|x − 1| + (x + 1)²/10 → x = 1.
   const Eigen::VectorXd lower = (Eigen::VectorXd(2) << -10.0, -1.0).finished();
-  const NelderMeadResult b = minimize_nelder_mead(f, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Constant(2, 0.5), lower, inf);
+  const NelderMeadResult b = minimize_nelder_mead(f, Eigen::VectorXd::Zero(2),
+                                                  Eigen::VectorXd::Constant(2, 0.5), lower, inf);
   EXPECT_NEAR(b.x(0), 1.0, 1e-9);
   EXPECT_NEAR(b.x(1), -1.0, 1e-9);
   EXPECT_NEAR(b.value, 1.0 + 0.4, 1e-12);

@@ -51,12 +51,13 @@ TEST(KernelFitTables, ShippedSetsAreSelectableByName) {
 // below, the better of Tables F.1 and F.2 (same routine, history::i1_bound). m = 1 is the
 // exception, by construction: F.1's a_1 = 1.046 violates a_1 ≤ 1 of Eq. (3.42), and the box-
 // constrained optimum (a_1 = 1, verified by a 1-D search in test_kernel_fit_fits.cpp) is 2.10 %
-// above it — and 3.9 % below F.2. Measured ratios to min(F.1, F.2), m = 2 … 10: 1.0000 (F.1 m = 2 is
-// an optimum to 2e-6), 0.9993, 0.9993, 0.976, 0.969, 0.968, 0.973, 0.974, 0.959.
+// above it — and 3.9 % below F.2. Measured ratios to min(F.1, F.2), m = 2 … 10: 1.0000 (F.1 m = 2
+// is an optimum to 2e-6), 0.9993, 0.9993, 0.976, 0.969, 0.968, 0.973, 0.974, 0.959.
 TEST(KernelFitTables, I1FitsAgainstTablesF1AndF2) {
   for (int m = 1; m <= 10; ++m) {
     const double ours = i1_bound(kernel_table("riley_I1", m)).value;
-    const double thesis = std::min(i1_bound(kernel_table("I1", m)).value, i1_bound(kernel_table("I2t", m)).value);
+    const double thesis =
+        std::min(i1_bound(kernel_table("I1", m)).value, i1_bound(kernel_table("I2t", m)).value);
     RecordProperty("ratio_m" + std::to_string(m), std::to_string(ours / thesis));
     if (m == 1) {
       EXPECT_NEAR(ours / thesis, 1.0210, 2e-4);
@@ -73,7 +74,8 @@ TEST(KernelFitTables, I1FitsAgainstTablesF1AndF2) {
 // lower for m = 7 and 10, whose F.2 rows kept a seed value, docs/verification/history.md), and
 // their I_1 bound within 2 % of F.2's (measured ≤ 1.0000, 0.9975 at m = 7, 0.983 at m = 10).
 // Tolerance 1e-9 relative: history::i2t_cost sums O(1) terms in double to I_2t ≥ 1.6e-6, i.e.
-// ~1e-16/1.6e-6 ≈ 1e-10 relative rounding (measured ratios 1 + 9e-12 at m = 8, 1 + 1.9e-11 at m = 9).
+// ~1e-16/1.6e-6 ≈ 1e-10 relative rounding (measured ratios 1 + 9e-12 at m = 8, 1 + 1.9e-11 at m =
+// 9).
 TEST(KernelFitTables, I2tFitsAgainstTableF2) {
   for (int m = 1; m <= 10; ++m) {
     const KernelTable ours = kernel_table("riley_I2t", m);
@@ -97,7 +99,8 @@ TEST(KernelFitTables, BoundDecreasesWithM) {
   // The I_1 fits are the better I_1 sets at every m (they minimize it; same seeds and starts).
   for (int m = 1; m <= kLargestShipped; ++m) {
     EXPECT_LE(i1_bound(kernel_table("riley_I1", m)).value,
-              i1_bound(kernel_table("riley_I2t", m)).value * (1.0 + 1e-9)) << "m " << m;
+              i1_bound(kernel_table("riley_I2t", m)).value * (1.0 + 1e-9))
+        << "m " << m;
   }
 }
 
@@ -132,20 +135,23 @@ TEST(KernelFitTables, BoundMatchesIndependentQuadrature) {
           const LD middle = 0.5L * (low + high);
           ((slope(middle) < 0.0L) == left_negative ? low : high) = middle;
         }
-        sum += testing::integrate(absolute, left, low, 1, 12) + testing::integrate(absolute, high, right, 1, 12);
+        sum += testing::integrate(absolute, left, low, 1, 12) +
+               testing::integrate(absolute, high, right, 1, 12);
       } else {
         sum += testing::integrate(absolute, left, right, 1, 12);
       }
       left = right;
     }
-    sum += std::fabs(static_cast<LD>(kernel_error(k, static_cast<double>(far))));  // e_K monotone beyond
+    sum += std::fabs(
+        static_cast<LD>(kernel_error(k, static_cast<double>(far))));  // e_K monotone beyond
     // I_1 ~ 1e-4 is a sum of ~2m jumps of e_K, each carrying ~1e-16 rounding: 1e-11 relative.
-    EXPECT_NEAR(i1_bound(k).value, static_cast<double>(sum), 1e-11 * static_cast<double>(sum)) << set << " m " << m;
+    EXPECT_NEAR(i1_bound(k).value, static_cast<double>(sum), 1e-11 * static_cast<double>(sum))
+        << set << " m " << m;
   }
 }
 
-// riley_I2t is a KKT point of I_2t in the weights and a local minimum in the times, checked with the
-// independent Appendix-E form of the history module (history::i2t_quadratic_form, i2t_cost):
+// riley_I2t is a KKT point of I_2t in the weights and a local minimum in the times, checked with
+// the independent Appendix-E form of the history module (history::i2t_quadratic_form, i2t_cost):
 // - weights: |∂I/∂a_i| ≤ 1e-12 for 0 < a_i < 1 (measured ≤ 2e-15);
 // - times: no single move of ln t̃_i by ±1e-5 … ±1e-2 lowers i2t_cost by more than 1e-7 relative.
 //   (A finite-difference slope is no test here: I_2t is so sharply curved in ln t̃ that the
@@ -163,7 +169,8 @@ TEST(KernelFitTables, I2tTablesAreStationary) {
       const auto ui = static_cast<std::size_t>(i);
       double gradient = -q.linear[ui];
       for (int j = 0; j < m; ++j) {
-        gradient += q.matrix[static_cast<std::size_t>(i * m + j)] * k.a[static_cast<std::size_t>(j)];
+        gradient +=
+            q.matrix[static_cast<std::size_t>(i * m + j)] * k.a[static_cast<std::size_t>(j)];
       }
       if (k.a[ui] > 0.0 && k.a[ui] < 1.0) {
         EXPECT_LT(std::abs(gradient), 1e-12) << "m " << m << " a_" << i;
@@ -229,7 +236,8 @@ TEST(KernelTableFile, RoundTripIsExact) {
   EXPECT_EQ(back.a, fit.table.a);
   EXPECT_EQ(back.t_normalized, fit.table.t_normalized);
 
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "riley_kernel_fit_test.toml";
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / "riley_kernel_fit_test.toml";
   std::ofstream(path) << text;
   const KernelTable loaded = load_kernel_table_file(path.string());
   EXPECT_EQ(loaded.name, "file:" + path.string());
@@ -248,18 +256,22 @@ TEST(KernelTableFile, RejectsBadFiles) {
     return std::string("no error");
   };
   EXPECT_EQ(error_of("a = [0.5]\nt = [1.0]\n"), "no error");
-  EXPECT_NE(error_of("a = [0.5, 0.2]\nt = [1.0]\n").find("2 weights but `t` has 1"), std::string::npos);
+  EXPECT_NE(error_of("a = [0.5, 0.2]\nt = [1.0]\n").find("2 weights but `t` has 1"),
+            std::string::npos);
   EXPECT_NE(error_of("t = [1.0]\n").find("missing array `a`"), std::string::npos);
   EXPECT_NE(error_of("a = [0.5]\nt = [0.0]\n").find("bad.toml:2:6"), std::string::npos);
   EXPECT_NE(error_of("a = [-0.5]\nt = [1.0]\n").find("≥ 0"), std::string::npos);
   EXPECT_NE(error_of("a = [0.5]\nt = [1.0]\nT = 3\n").find("unknown key `T`"), std::string::npos);
-  EXPECT_NE(error_of("a = [0.5]\nt = [1.0]\nexponentials = 2\n").find("exponentials"), std::string::npos);
+  EXPECT_NE(error_of("a = [0.5]\nt = [1.0]\nexponentials = 2\n").find("exponentials"),
+            std::string::npos);
   EXPECT_NE(error_of("a = [0.5]\nt = ['x']\n").find("finite numbers"), std::string::npos);
   EXPECT_NE(error_of("a = [0.5\n").find("not valid TOML"), std::string::npos);
   // bound_i1 must match the coefficients: I_1(0.5, 1) = 0.79… ≠ 0.1.
-  EXPECT_NE(error_of("a = [0.5]\nt = [1.0]\nbound_i1 = 0.1\n").find("inconsistent"), std::string::npos);
+  EXPECT_NE(error_of("a = [0.5]\nt = [1.0]\nbound_i1 = 0.1\n").find("inconsistent"),
+            std::string::npos);
   const double right = i1_bound(KernelTable{"x", {0.5}, {1.0}}).value;
-  EXPECT_EQ(error_of("a = [0.5]\nt = [1.0]\nbound_i1 = " + std::to_string(right) + "\n"), "no error");
+  EXPECT_EQ(error_of("a = [0.5]\nt = [1.0]\nbound_i1 = " + std::to_string(right) + "\n"),
+            "no error");
   EXPECT_THROW(load_kernel_table_file("/nonexistent/table.toml"), core::InputError);
 }
 

@@ -15,7 +15,8 @@
 namespace riley::mesh::testing {
 
 inline std::filesystem::path scratch_directory() {
-  const auto dir = std::filesystem::temp_directory_path() / ("riley_test_mesh_" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("riley_test_mesh_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return dir;
 }
@@ -32,7 +33,8 @@ inline std::filesystem::path source_dir() {
 }
 
 // Meshes examples/recovery/<geo> with gmsh into the scratch directory (cached per process).
-inline std::filesystem::path gmsh_mesh(const std::string& geo, const std::map<std::string, double>& numbers,
+inline std::filesystem::path gmsh_mesh(const std::string& geo,
+                                       const std::map<std::string, double>& numbers,
                                        int dimension = 3) {
   std::string name = geo;
   for (const auto& [k, v] : numbers) name += "_" + k + std::to_string(v);

@@ -110,7 +110,8 @@ TEST(BoxMesh, BoundaryFacesHaveOutwardNormalsAndNamedSides) {
     const NamedGroup* side = m.find_boundary(name);
     ASSERT_NE(side, nullptr) << name;
     named_faces += side->members.size();
-    for (const Index f : side->members) EXPECT_LT((m.face_normal(f) - normal).norm(), 1e-14) << name;
+    for (const Index f : side->members)
+      EXPECT_LT((m.face_normal(f) - normal).norm(), 1e-14) << name;
   }
   EXPECT_EQ(named_faces, static_cast<std::size_t>(m.boundary_face_count()));
   EXPECT_NEAR(side_area(m, "x_min"), 6.0, 1e-13);
@@ -215,7 +216,8 @@ TEST(MeshQuality, AspectRatioOfKnownSimplices) {
   square.split = BoxSplit::right_diagonal;
   square.cells = {3, 3, 0};
   // Right isosceles triangle, legs 1: inradius 2A/P = 1/(2+√2), aspect √2 / (2√3 r) = (1+√2)/√3.
-  EXPECT_NEAR(quality_report(make_box_mesh(square)).max_aspect_ratio, (1 + std::sqrt(2.0)) / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(quality_report(make_box_mesh(square)).max_aspect_ratio,
+              (1 + std::sqrt(2.0)) / std::sqrt(3.0), 1e-12);
 }
 
 TEST(MeshGeometry, ElementSizeDefinitions) {

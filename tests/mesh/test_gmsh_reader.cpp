@@ -84,7 +84,8 @@ TEST(GmshReader, HandWrittenFileReadsExactly) {
   ASSERT_EQ(m.node_count(), 5);
   EXPECT_EQ(m.node(4), Vec3(1, 1, 1));  // tag 50 → index 4 (file order)
   ASSERT_EQ(m.element_count(), 2);
-  EXPECT_EQ(std::vector<Index>(m.elements.begin(), m.elements.end()), (std::vector<Index>{0, 1, 2, 3, 1, 4, 2, 3}));
+  EXPECT_EQ(std::vector<Index>(m.elements.begin(), m.elements.end()),
+            (std::vector<Index>{0, 1, 2, 3, 1, 4, 2, 3}));
   EXPECT_NEAR(m.element_volumes[0], 1.0 / 6, 1e-15);
   // (1,0,0),(1,1,1),(0,1,0),(0,0,1): volume |(0,1,1)·((-1,1,0)×(-1,0,1))| / 6 = 1/3.
   EXPECT_NEAR(m.element_volumes[1], 1.0 / 3, 1e-15);
@@ -114,7 +115,8 @@ TEST(GmshReader, GmshCubeAsciiAndBinaryAgree) {
   ASSERT_EQ(a.element_count(), b.element_count());
   EXPECT_GT(a.element_count(), 500);
   // gmsh writes 16 significant digits in ASCII: coordinates agree to ~1e-16 relative.
-  for (std::size_t i = 0; i < a.coordinates.size(); ++i) ASSERT_NEAR(a.coordinates[i], b.coordinates[i], 1e-14);
+  for (std::size_t i = 0; i < a.coordinates.size(); ++i)
+    ASSERT_NEAR(a.coordinates[i], b.coordinates[i], 1e-14);
   EXPECT_EQ(a.elements, b.elements);
   for (const Mesh* m : {&a, &b}) {
     // A polyhedral box is meshed exactly: the volumes add up to 4³ up to round-off.
@@ -155,7 +157,8 @@ TEST(GmshReader, SquareIn2D) {
   const Mesh m = read_gmsh(gmsh_mesh("square.geo", {{"L", 1}, {"n", 8}}, 2));
   EXPECT_EQ(m.dimension, 2);
   EXPECT_NEAR(total_volume(m), 1.0, 1e-13);
-  for (const char* side : {"x_min", "x_max", "y_min", "y_max"}) EXPECT_NEAR(boundary_area(m, side), 1.0, 1e-13);
+  for (const char* side : {"x_min", "x_max", "y_min", "y_max"})
+    EXPECT_NEAR(boundary_area(m, side), 1.0, 1e-13);
   for (const Index f : m.find_boundary("y_max")->members) {
     EXPECT_LT((m.face_normal(f) - Vec3(0, 1, 0)).norm(), 1e-13);
   }

@@ -26,8 +26,8 @@ std::string nodes_section(const std::string& coordinates_block, int count) {
 const std::string unit_tet_nodes = nodes_section("0 0 0\n1 0 0\n0 1 0\n0 0 1\n", 4);
 
 std::string elements_section(const std::string& type_and_lines, int count) {
-  return "$Elements\n1 " + std::to_string(count) + " 1 " + std::to_string(count) + "\n" + type_and_lines +
-         "$EndElements\n";
+  return "$Elements\n1 " + std::to_string(count) + " 1 " + std::to_string(count) + "\n" +
+         type_and_lines + "$EndElements\n";
 }
 
 // The message of the InputError thrown when reading `text`.
@@ -50,13 +50,16 @@ TEST(MeshErrors, OldFormatVersionIsNamed) {
 }
 
 TEST(MeshErrors, NotAGmshFile) {
-  EXPECT_NE(read_error("junk.msh", "hello\n").find("must start with $MeshFormat"), std::string::npos);
+  EXPECT_NE(read_error("junk.msh", "hello\n").find("must start with $MeshFormat"),
+            std::string::npos);
 }
 
 TEST(MeshErrors, MissingSections) {
   const std::string elements = elements_section("3 1 4 1\n1 1 2 3 4\n", 1);
-  EXPECT_NE(read_error("no_nodes.msh", header + elements).find("missing $Nodes"), std::string::npos);
-  EXPECT_NE(read_error("no_elements.msh", header + unit_tet_nodes).find("missing $Elements"), std::string::npos);
+  EXPECT_NE(read_error("no_nodes.msh", header + elements).find("missing $Nodes"),
+            std::string::npos);
+  EXPECT_NE(read_error("no_elements.msh", header + unit_tet_nodes).find("missing $Elements"),
+            std::string::npos);
 }
 
 TEST(MeshErrors, NoVolumeElements) {
@@ -66,8 +69,8 @@ TEST(MeshErrors, NoVolumeElements) {
 }
 
 TEST(MeshErrors, InvertedTetrahedronIsReportedWithItsTagAndVolume) {
-  const std::string msg = read_error("inverted.msh", header + unit_tet_nodes +
-                                                         elements_section("3 1 4 1\n7 1 3 2 4\n", 1));
+  const std::string msg = read_error(
+      "inverted.msh", header + unit_tet_nodes + elements_section("3 1 4 1\n7 1 3 2 4\n", 1));
   EXPECT_NE(msg.find("inverted.msh"), std::string::npos) << msg;
   EXPECT_NE(msg.find("element 7 (gmsh tag) is inverted"), std::string::npos) << msg;
   EXPECT_NE(msg.find("-1.666667e-01"), std::string::npos) << msg;  // signed volume −1/6
@@ -75,20 +78,22 @@ TEST(MeshErrors, InvertedTetrahedronIsReportedWithItsTagAndVolume) {
 
 TEST(MeshErrors, DegenerateTetrahedron) {
   const std::string flat = nodes_section("0 0 0\n1 0 0\n0 1 0\n1 1 0\n", 4);
-  const std::string msg = read_error("flat.msh", header + flat + elements_section("3 1 4 1\n9 1 2 3 4\n", 1));
+  const std::string msg =
+      read_error("flat.msh", header + flat + elements_section("3 1 4 1\n9 1 2 3 4\n", 1));
   EXPECT_NE(msg.find("element 9 (gmsh tag) is degenerate"), std::string::npos) << msg;
 }
 
 TEST(MeshErrors, IsolatedNode) {
   const std::string five = nodes_section("0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 5 5\n", 5);
-  const std::string msg = read_error("isolated.msh", header + five + elements_section("3 1 4 1\n1 1 2 3 4\n", 1));
+  const std::string msg =
+      read_error("isolated.msh", header + five + elements_section("3 1 4 1\n1 1 2 3 4\n", 1));
   EXPECT_NE(msg.find("1 isolated node(s)"), std::string::npos) << msg;
   EXPECT_NE(msg.find("node 5 (gmsh tag) at (5, 5, 5)"), std::string::npos) << msg;
 }
 
 TEST(MeshErrors, UnknownNodeTag) {
-  const std::string msg = read_error("unknown.msh", header + unit_tet_nodes +
-                                                        elements_section("3 1 4 1\n1 1 2 3 99\n", 1));
+  const std::string msg = read_error(
+      "unknown.msh", header + unit_tet_nodes + elements_section("3 1 4 1\n1 1 2 3 99\n", 1));
   EXPECT_NE(msg.find("node tag 99"), std::string::npos) << msg;
 }
 
@@ -105,8 +110,9 @@ TEST(MeshErrors, TruncatedFile) {
 }
 
 TEST(MeshErrors, WrongCountsAreCaughtAtTheSectionEnd) {
-  const std::string msg = read_error("count.msh", header + unit_tet_nodes +
-                                                      elements_section("3 1 4 1\n1 1 2 3 4\n2 1 2 3 4\n", 1));
+  const std::string msg =
+      read_error("count.msh",
+                 header + unit_tet_nodes + elements_section("3 1 4 1\n1 1 2 3 4\n2 1 2 3 4\n", 1));
   EXPECT_NE(msg.find("expected $EndElements"), std::string::npos) << msg;
 }
 
@@ -115,7 +121,8 @@ TEST(MeshErrors, MixedOrientationIn2DIsAnInvertedElement) {
   input.dimension = 2;
   input.source = "mixed";
   input.coordinates = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
-  input.elements = {0, 1, 2, 0, 3, 2, 0, 1, 3};  // 2 counter-clockwise (one overlapping), 1 clockwise
+  input.elements = {0, 1, 2, 0, 3,
+                    2, 0, 1, 3};  // 2 counter-clockwise (one overlapping), 1 clockwise
   EXPECT_THROW(build_mesh(input), core::InputError);
   // All clockwise: reoriented.
   MeshInput clockwise;

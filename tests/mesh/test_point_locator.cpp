@@ -27,18 +27,22 @@ double min_barycentric(const PointLocator& locator, const Mesh& m, Index e, cons
 // Brute force: the largest λ_min over all elements.
 double best_min_barycentric(const PointLocator& locator, const Mesh& m, const Vec3& x) {
   double best = -1e300;
-  for (Index e = 0; e < m.element_count(); ++e) best = std::max(best, min_barycentric(locator, m, e, x));
+  for (Index e = 0; e < m.element_count(); ++e)
+    best = std::max(best, min_barycentric(locator, m, e, x));
   return best;
 }
 
 // Compares one answer with the brute-force truth; returns false on a lost or wrong point.
-bool location_is_right(const PointLocator& locator, const Mesh& m, const Vec3& x, const PointLocation& found) {
+bool location_is_right(const PointLocator& locator, const Mesh& m, const Vec3& x,
+                       const PointLocation& found) {
   const double truth = best_min_barycentric(locator, m, x);
   if (found.found()) {
     // The element must contain the point, and the returned coordinates must be its own.
     const double own = min_barycentric(locator, m, found.element, x);
-    return own >= -tolerance && std::abs(own - *std::min_element(found.barycentric.begin(),
-                                                                  found.barycentric.begin() + m.nodes_per_element())) < 1e-15;
+    return own >= -tolerance &&
+           std::abs(own - *std::min_element(found.barycentric.begin(),
+                                            found.barycentric.begin() + m.nodes_per_element())) <
+               1e-15;
   }
   return truth < -tolerance;  // "outside" only if no element contains it
 }
@@ -54,11 +58,12 @@ std::vector<Vec3> points_on_simplices(const Mesh& m, std::mt19937_64& random) {
       for (int b = a + 1; b <= d; ++b) {
         const double t = u(random);
         points.push_back((1 - t) * m.node(nodes[a]) + t * m.node(nodes[b]));  // on an edge
-        points.push_back(0.5 * (m.node(nodes[a]) + m.node(nodes[b])));          // edge midpoint
+        points.push_back(0.5 * (m.node(nodes[a]) + m.node(nodes[b])));        // edge midpoint
         for (int c = b + 1; c <= d && d == 3; ++c) {
           double s = u(random), r = u(random);
           if (s + r > 1) s = 1 - s, r = 1 - r;
-          points.push_back((1 - s - r) * m.node(nodes[a]) + s * m.node(nodes[b]) + r * m.node(nodes[c]));
+          points.push_back((1 - s - r) * m.node(nodes[a]) + s * m.node(nodes[b]) +
+                           r * m.node(nodes[c]));
         }
       }
     }
@@ -94,7 +99,8 @@ TEST(PointLocator, MillionRandomPointsAgreeWithBruteForce) {
 }
 
 TEST(PointLocator, PointsOnVerticesEdgesAndFacesAreNeverLost) {
-  for (const BoxSplit split : {BoxSplit::kuhn_six, BoxSplit::five_uniform, BoxSplit::right_diagonal}) {
+  for (const BoxSplit split :
+       {BoxSplit::kuhn_six, BoxSplit::five_uniform, BoxSplit::right_diagonal}) {
     BoxSpec spec;
     spec.cells = {3, 3, 3};
     spec.split = split;
@@ -188,7 +194,8 @@ TEST(PointLocator, WalkInANonConvexGmshMesh) {
   auto inside = [](const Vec3& x, double margin) {
     const int cube = inside_unit_cube(x, margin);
     // The channel [0.3, 0.7]² × R is removed.
-    const double channel = std::min({x.x() - 0.3, 0.7 - x.x(), x.y() - 0.3, 0.7 - x.y()});  // > 0 inside it
+    const double channel =
+        std::min({x.x() - 0.3, 0.7 - x.x(), x.y() - 0.3, 0.7 - x.y()});  // > 0 inside it
     if (cube < 0 || std::abs(channel) < margin) return -1;
     return cube == 1 && channel < 0 ? 1 : 0;
   };

@@ -3,10 +3,10 @@
 // with the window-tail method, m = 10 against m = 15 exponentials of the riley_I1 set.
 //
 // Two errors at t = 20 s (4000 steps of Δt = 0.005; the tail then spans τ̃ = 1 … 200 of the
-// window, and the full-history reference stays cheap): E = (r − r_num)/r against the closed form (history from t = 0), and
-// the tail error D = |x_tail − x_full|/r against the full-history run with the same Δt, window and
-// order — the same discretization except for the tail kernel, so D isolates the kernel
-// approximation that I_1 bounds.
+// window, and the full-history reference stays cheap): E = (r − r_num)/r against the closed form
+// (history from t = 0), and the tail error D = |x_tail − x_full|/r against the full-history run
+// with the same Δt, window and order — the same discretization except for the tail kernel, so D
+// isolates the kernel approximation that I_1 bounds.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -79,10 +79,12 @@ TEST(CandelierKernelTables, FifteenExponentialsNoWorseThanTen) {
   const double d15 = (with_fifteen.position - full.position).norm() / full.exact_radius;
   // For the record (docs/verification/kernel-fit.md): the full-history run against the closed
   // form, and the thesis's Table F.1 with m = 10 in the same run.
-  const SpiralEnd with_f1 = run_spiral(history::Method::window_tail, history::kernel_table("I1", 10));
+  const SpiralEnd with_f1 =
+      run_spiral(history::Method::window_tail, history::kernel_table("I1", 10));
   RecordProperty("E_full", scientific(closed_form_error(full)));
   RecordProperty("E_F1_m10", scientific(closed_form_error(with_f1)));
-  RecordProperty("D_F1_m10", scientific((with_f1.position - full.position).norm() / full.exact_radius));
+  RecordProperty("D_F1_m10",
+                 scientific((with_f1.position - full.position).norm() / full.exact_radius));
   RecordProperty("E_m10", scientific(e10));
   RecordProperty("E_m15", scientific(e15));
   RecordProperty("D_m10", scientific(d10));

@@ -16,7 +16,8 @@
 namespace riley::recovery::support {
 
 inline std::filesystem::path scratch_directory() {
-  const auto dir = std::filesystem::temp_directory_path() / ("riley_test_recovery_" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("riley_test_recovery_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return dir;
 }
@@ -26,7 +27,9 @@ inline std::filesystem::path source_dir() {
   return dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(RILEY_TEST_SOURCE_DIR);
 }
 
-inline std::filesystem::path cube_geo() { return source_dir() / "examples" / "recovery" / "cube.geo"; }
+inline std::filesystem::path cube_geo() {
+  return source_dir() / "examples" / "recovery" / "cube.geo";
+}
 
 // A level of a study family on [0, 4]³ (irregular meshes come from gmsh, cached per process).
 inline mesh::Mesh study_mesh(MeshFamily family, int n) {
@@ -34,7 +37,8 @@ inline mesh::Mesh study_mesh(MeshFamily family, int n) {
 }
 
 // Nodal values of f (3 components per node) on the mesh nodes.
-inline std::vector<double> nodal_field(const mesh::Mesh& m, const std::function<Vec3(const Vec3&)>& f) {
+inline std::vector<double> nodal_field(const mesh::Mesh& m,
+                                       const std::function<Vec3(const Vec3&)>& f) {
   std::vector<double> values(3 * static_cast<std::size_t>(m.node_count()));
   for (mesh::Index a = 0; a < m.node_count(); ++a) {
     const Vec3 v = f(m.node(a));

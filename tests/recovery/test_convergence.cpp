@@ -22,7 +22,8 @@ struct Orders {
 };
 
 // Runs `methods` on two levels of a family and returns the orders per method.
-std::vector<Orders> orders(MeshFamily family, TestField field, int coarse, int fine, std::vector<Method> methods) {
+std::vector<Orders> orders(MeshFamily family, TestField field, int coarse, int fine,
+                           std::vector<Method> methods) {
   const mesh::Mesh m1 = support::study_mesh(family, coarse);
   const LevelResult l1 = run_study_level(m1, coarse, field, methods);
   const mesh::Mesh m2 = support::study_mesh(family, fine);
@@ -32,7 +33,8 @@ std::vector<Orders> orders(MeshFamily family, TestField field, int coarse, int f
     const MethodResult& a = l1.methods[k];
     const MethodResult& b = l2.methods[k];
     result.push_back({observed_order(a.convective.e2, b.convective.e2, l1.h, l2.h),
-                      observed_order(a.laplacian.e2, b.laplacian.e2, l1.h, l2.h), b.convective.e2, b.laplacian.e2});
+                      observed_order(a.laplacian.e2, b.laplacian.e2, l1.h, l2.h), b.convective.e2,
+                      b.laplacian.e2});
     EXPECT_EQ(b.report.fallback_nodes, 0) << to_string(methods[k]);
   }
   return result;
@@ -44,7 +46,8 @@ std::vector<Orders> orders(MeshFamily family, TestField field, int coarse, int f
 // for both; the standard method better than first order. Measured 12 → 24: standard 1.45,
 // ppr 2.12, ffc 2.21 (convective); ppr 1.25, ffc 1.83 (Laplacian).
 TEST(RecoveryConvergence, IrregularMeshesSines) {
-  const auto o = orders(MeshFamily::irregular, TestField::sines, 12, 24, {Method::standard, Method::ppr, Method::ffc});
+  const auto o = orders(MeshFamily::irregular, TestField::sines, 12, 24,
+                        {Method::standard, Method::ppr, Method::ffc});
   EXPECT_GE(o[0].convective, 0.9);
   EXPECT_GE(o[1].convective, 1.8);
   EXPECT_GE(o[2].convective, 1.8);
@@ -66,10 +69,10 @@ TEST(RecoveryConvergence, IrregularMeshesEthier) {
 // ("much better accuracy for the regular meshes ... surpasses PPR and FFC"), but only first order
 // on irregular meshes. Measured: l2 2.87 (regular conformal 8 → 16), 1.12 (irregular 12 → 24).
 TEST(RecoveryConvergence, ConsistentL2SuperconvergesOnRegularMeshes) {
-  const auto regular = orders(MeshFamily::regular_conformal, TestField::sines, 8, 16, {Method::l2, Method::ppr});
+  const auto regular =
+      orders(MeshFamily::regular_conformal, TestField::sines, 8, 16, {Method::l2, Method::ppr});
   EXPECT_GE(regular[0].convective, 2.5);
   EXPECT_LT(regular[0].convective_fine, regular[1].convective_fine);  // more accurate than PPR
   const auto irregular = orders(MeshFamily::irregular, TestField::sines, 12, 24, {Method::l2});
   EXPECT_LT(irregular[0].convective, 1.5);
 }
-

@@ -28,7 +28,8 @@ std::vector<NamedMesh> exactness_meshes() {
   kuhn.upper = Vec3(4, 4, 4);
   kuhn.jitter = 0.2;
   meshes.push_back({"jittered kuhn", mesh::make_box_mesh(kuhn)});
-  meshes.push_back({"regular non-conformal", support::study_mesh(MeshFamily::regular_nonconformal, 5)});
+  meshes.push_back(
+      {"regular non-conformal", support::study_mesh(MeshFamily::regular_nonconformal, 5)});
   mesh::BoxSpec square;
   square.cells = {12, 10, 0};
   square.split = mesh::BoxSplit::alternating_diagonal;
@@ -77,7 +78,8 @@ TEST(RecoveryExactness, EveryMethodReproducesLinearFields) {
   for (const NamedMesh& named : meshes()) {
     const mesh::Mesh& m = named.mesh;
     const AffineField f = random_affine(m.dimension, 17);
-    const std::vector<double> u = nodal_field(m, [&](const Vec3& x) { return Vec3(f.u0 + f.A * x); });
+    const std::vector<double> u =
+        nodal_field(m, [&](const Vec3& x) { return Vec3(f.u0 + f.A * x); });
     const double h = m.element_sizes[0];
     for (const MethodInfo& info : recovery_methods()) {
       auto recovery = make_recovery(info.method, m, tight_options());
@@ -88,7 +90,9 @@ TEST(RecoveryExactness, EveryMethodReproducesLinearFields) {
       double gradient_error = 0.0, laplacian_error = 0.0;
       for (mesh::Index a = 0; a < m.node_count(); ++a) {
         for (int i = 0; i < 3; ++i) {
-          for (int j = 0; j < 3; ++j) gradient_error = std::max(gradient_error, std::abs(gradient[9 * a + 3 * i + j] - f.A(i, j)));
+          for (int j = 0; j < 3; ++j)
+            gradient_error =
+                std::max(gradient_error, std::abs(gradient[9 * a + 3 * i + j] - f.A(i, j)));
           laplacian_error = std::max(laplacian_error, std::abs(laplacian[3 * a + i]));
         }
       }
@@ -96,9 +100,11 @@ TEST(RecoveryExactness, EveryMethodReproducesLinearFields) {
       // allowed 1e-11. CG (l2, ffc; tolerance 1e-13) leaves an error ≲ κ · 1e-13; measured
       // ≤ 4e-12 · |A| (ffc), allowed 1e-9. The Laplacian is a derivative of that error: / h
       // (measured ≤ 2e-10 · |A| / h, allowed 10 × the gradient tolerance / h).
-      const double tolerance = info.method == Method::standard || info.method == Method::ppr ? 1e-11 : 1e-9;
+      const double tolerance =
+          info.method == Method::standard || info.method == Method::ppr ? 1e-11 : 1e-9;
       EXPECT_LT(gradient_error, tolerance * f.A.norm()) << named.name << " / " << info.name;
-      EXPECT_LT(laplacian_error, 10 * tolerance * f.A.norm() / h) << named.name << " / " << info.name;
+      EXPECT_LT(laplacian_error, 10 * tolerance * f.A.norm() / h)
+          << named.name << " / " << info.name;
       if (info.method == Method::ppr) {
         EXPECT_EQ(recovery->report().fallback_nodes, 0) << named.name;
       }
@@ -146,8 +152,11 @@ TEST(RecoveryExactness, PprReproducesQuadratics) {
       for (int i = 0; i < 3; ++i) {
         const Vec3 exact = B.row(i).transpose() + 2.0 * Q[i] * x;
         scale = std::max(scale, exact.norm());
-        for (int j = 0; j < 3; ++j) gradient_error = std::max(gradient_error, std::abs(gradient[9 * a + 3 * i + j] - exact[j]));
-        laplacian_error = std::max(laplacian_error, std::abs(laplacian[3 * a + i] - 2.0 * Q[i].trace()));
+        for (int j = 0; j < 3; ++j)
+          gradient_error =
+              std::max(gradient_error, std::abs(gradient[9 * a + 3 * i + j] - exact[j]));
+        laplacian_error =
+            std::max(laplacian_error, std::abs(laplacian[3 * a + i] - 2.0 * Q[i].trace()));
       }
     }
     // Fits with κ(Â) ≤ 50 amplify the round-off of values ~|Q| L² ≈ 16: ~50 · 1e-16 · 16 / h for

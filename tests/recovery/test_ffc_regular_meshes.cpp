@@ -27,7 +27,8 @@ int null_space_dimension(const mesh::Mesh& m) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(K, Eigen::EigenvaluesOnly);
   const double largest = eigen.eigenvalues().maxCoeff();
   int count = 0;
-  for (Eigen::Index i = 0; i < eigen.eigenvalues().size(); ++i) count += eigen.eigenvalues()[i] < 1e-10 * largest;
+  for (Eigen::Index i = 0; i < eigen.eigenvalues().size(); ++i)
+    count += eigen.eigenvalues()[i] < 1e-10 * largest;
   return count;
 }
 
@@ -38,7 +39,8 @@ int null_space_dimension(const mesh::Mesh& m) {
 TEST(FfcRegularMeshes, NullSpaceOfTheEdgeSystemDependsOnTheConnectivity) {
   for (const int n : {3, 4}) {
     EXPECT_EQ(null_space_dimension(support::study_mesh(MeshFamily::regular_conformal, n)), 6) << n;
-    EXPECT_EQ(null_space_dimension(support::study_mesh(MeshFamily::regular_nonconformal, n)), 3) << n;
+    EXPECT_EQ(null_space_dimension(support::study_mesh(MeshFamily::regular_nonconformal, n)), 3)
+        << n;
     EXPECT_EQ(null_space_dimension(support::study_mesh(MeshFamily::irregular, n)), 0) << n;
   }
 }
@@ -51,8 +53,10 @@ TEST(FfcRegularMeshes, LaplacianStagnatesOnConformalNotOnNonConformalMeshes) {
   auto level = [&](MeshFamily family, int n) {
     return run_study_level(support::study_mesh(family, n), n, TestField::sines, ffc);
   };
-  const LevelResult c1 = level(MeshFamily::regular_conformal, 12), c2 = level(MeshFamily::regular_conformal, 24);
-  const LevelResult n1 = level(MeshFamily::regular_nonconformal, 12), n2 = level(MeshFamily::regular_nonconformal, 24);
+  const LevelResult c1 = level(MeshFamily::regular_conformal, 12),
+                    c2 = level(MeshFamily::regular_conformal, 24);
+  const LevelResult n1 = level(MeshFamily::regular_nonconformal, 12),
+                    n2 = level(MeshFamily::regular_nonconformal, 24);
   const double conformal_laplacian =
       observed_order(c1.methods[0].laplacian.e2, c2.methods[0].laplacian.e2, c1.h, c2.h);
   const double nonconformal_laplacian =

@@ -25,9 +25,11 @@ std::vector<double> ethier_velocity(const mesh::Mesh& m) {
   return evaluate_at_nodes(TestField::ethier_steinman, m.coordinates).velocity;
 }
 
-Vec3 element_gradient(const mesh::Mesh& m, mesh::Index e, const std::vector<double>& u, int component) {
+Vec3 element_gradient(const mesh::Mesh& m, mesh::Index e, const std::vector<double>& u,
+                      int component) {
   Vec3 g = Vec3::Zero();
-  for (int k = 0; k < 4; ++k) g += u[3 * m.element_nodes(e)[k] + component] * m.shape_gradient(e, k);
+  for (int k = 0; k < 4; ++k)
+    g += u[3 * m.element_nodes(e)[k] + component] * m.shape_gradient(e, k);
   return g;
 }
 
@@ -39,7 +41,8 @@ TEST(RecoveryIdentities, StandardIsTheLumpedL2Projection) {
   std::vector<double> gradient(9 * static_cast<std::size_t>(m.node_count()));
   make_recovery(Method::standard, m)->gradient(u, 3, gradient);
   // Lumped projection: (Σ_e ∫N_a) G_a = Σ_e ∫ N_a ∇u_h, with ∫_e N_a = |Ω_e|/4.
-  std::vector<double> lumped(m.node_count(), 0.0), rhs(9 * static_cast<std::size_t>(m.node_count()), 0.0);
+  std::vector<double> lumped(m.node_count(), 0.0),
+      rhs(9 * static_cast<std::size_t>(m.node_count()), 0.0);
   for (mesh::Index e = 0; e < m.element_count(); ++e) {
     for (const mesh::Index a : m.element_nodes(e)) {
       lumped[a] += m.element_volumes[e] / 4;
@@ -74,7 +77,8 @@ TEST(RecoveryIdentities, ConsistentL2SolvesTheGalerkinEquations) {
       for (int p = 0; p < 4; ++p) {
         for (int j = 0; j < 3; ++j) {
           double mass_times_g = 0.0;
-          for (int q = 0; q < 4; ++q) mass_times_g += v * (p == q ? 2.0 : 1.0) / 20 * gradient[9 * nodes[q] + 3 * i + j];
+          for (int q = 0; q < 4; ++q)
+            mass_times_g += v * (p == q ? 2.0 : 1.0) / 20 * gradient[9 * nodes[q] + 3 * i + j];
           residual[9 * nodes[p] + 3 * i + j] += mass_times_g - v / 4 * g[j];
           rhs[9 * nodes[p] + 3 * i + j] += v / 4 * g[j];
         }
@@ -82,7 +86,8 @@ TEST(RecoveryIdentities, ConsistentL2SolvesTheGalerkinEquations) {
     }
   }
   double r2 = 0.0, b2 = 0.0;
-  for (std::size_t k = 0; k < residual.size(); ++k) r2 += residual[k] * residual[k], b2 += rhs[k] * rhs[k];
+  for (std::size_t k = 0; k < residual.size(); ++k)
+    r2 += residual[k] * residual[k], b2 += rhs[k] * rhs[k];
   // CG stops at ‖r‖ ≤ 1e-10 ‖b‖ per solve (default tolerance).
   EXPECT_LT(std::sqrt(r2 / b2), 1e-9);
 }
@@ -102,8 +107,10 @@ TEST(RecoveryIdentities, FfcSolvesTheStabilizedEdgeEquations) {
       const Vec3 edge = m.node(b) - m.node(a);
       const double length = edge.norm();
       const Vec3 l = edge / length;
-      const Vec3 Ga(gradient[9 * a + 3 * c], gradient[9 * a + 3 * c + 1], gradient[9 * a + 3 * c + 2]);
-      const Vec3 Gb(gradient[9 * b + 3 * c], gradient[9 * b + 3 * c + 1], gradient[9 * b + 3 * c + 2]);
+      const Vec3 Ga(gradient[9 * a + 3 * c], gradient[9 * a + 3 * c + 1],
+                    gradient[9 * a + 3 * c + 2]);
+      const Vec3 Gb(gradient[9 * b + 3 * c], gradient[9 * b + 3 * c + 1],
+                    gradient[9 * b + 3 * c + 2]);
       // Eq. (4.88): l lᵀ (G_a + G_b) = 2 (u_b − u_a)/L l, to both nodes; Eq. (4.89): + ε L S_ab.
       const Vec3 f = 2.0 * (u[3 * b + c] - u[3 * a + c]) / length * l;
       const Vec3 lhs = l * l.dot(Ga + Gb);
@@ -112,7 +119,8 @@ TEST(RecoveryIdentities, FfcSolvesTheStabilizedEdgeEquations) {
       rhs[a] += f;
       rhs[b] += f;
     }
-    for (mesh::Index a = 0; a < m.node_count(); ++a) r2 += residual[a].squaredNorm(), f2 += rhs[a].squaredNorm();
+    for (mesh::Index a = 0; a < m.node_count(); ++a)
+      r2 += residual[a].squaredNorm(), f2 += rhs[a].squaredNorm();
   }
   EXPECT_LT(std::sqrt(r2 / f2), 1e-9);  // CG tolerance 1e-10 per component
 }
@@ -122,11 +130,13 @@ TEST(RecoveryIdentities, VorticityAndMaterialDerivative) {
   // u·∇u = Ω × (Ω × x) (centripetal), and with u^n = 0.5 u^{n+1}, Du/Dt = 0.5 u/Δt + u·∇u.
   const mesh::Mesh& m = irregular_mesh();
   const Vec3 omega(0.3, -0.2, 0.5);
-  const std::vector<double> u = support::nodal_field(m, [&](const Vec3& x) { return Vec3(omega.cross(x)); });
+  const std::vector<double> u =
+      support::nodal_field(m, [&](const Vec3& x) { return Vec3(omega.cross(x)); });
   std::vector<double> previous(u.size());
   for (std::size_t k = 0; k < u.size(); ++k) previous[k] = 0.5 * u[k];
   auto recovery = make_recovery(Method::standard, m);
-  const VelocityDerivatives d = recover_velocity_derivatives(*recovery, u, false, PreviousVelocity{previous, 0.1});
+  const VelocityDerivatives d =
+      recover_velocity_derivatives(*recovery, u, false, PreviousVelocity{previous, 0.1});
   EXPECT_TRUE(d.laplacian.empty());
   for (mesh::Index a = 0; a < m.node_count(); ++a) {
     const Vec3 x = m.node(a);

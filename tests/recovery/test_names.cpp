@@ -1,4 +1,5 @@
-// Methods and test fields are chosen by name; unknown names are InputErrors that list the known ones.
+// Methods and test fields are chosen by name; unknown names are InputErrors that list the known
+// ones.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -25,7 +26,8 @@ TEST(RecoveryNames, UnknownMethodListsTheKnownOnes) {
   } catch (const core::InputError& e) {
     const std::string message = e.what();
     EXPECT_EQ(e.where(), "--method");
-    for (const char* name : {"standard", "l2", "ppr", "ffc"}) EXPECT_NE(message.find(name), std::string::npos) << message;
+    for (const char* name : {"standard", "l2", "ppr", "ffc"})
+      EXPECT_NE(message.find(name), std::string::npos) << message;
   }
 }
 

@@ -16,7 +16,8 @@ namespace {
 
 std::filesystem::path cube_msh() {
   const auto msh = recovery::support::scratch_directory() / "cube_L4_n6.msh";
-  if (!std::filesystem::exists(msh)) recovery::support::study_mesh(recovery::MeshFamily::irregular, 6);
+  if (!std::filesystem::exists(msh))
+    recovery::support::study_mesh(recovery::MeshFamily::irregular, 6);
   return msh;
 }
 
@@ -39,8 +40,11 @@ TEST(RecoverCommand, WritesTheRecoveredFields) {
   ASSERT_EQ(app::run_recover_command(options), 0);
   const io::VtkFileContents vtu = io::read_vtk_xml(options.output);
   EXPECT_EQ(vtu.type, "UnstructuredGrid");
-  const std::pair<const char*, int> expected[] = {{"velocity", 3}, {"velocity_gradient", 9}, {"convective_term", 3},
-                                                  {"velocity_laplacian", 3}, {"vorticity", 3}};
+  const std::pair<const char*, int> expected[] = {{"velocity", 3},
+                                                  {"velocity_gradient", 9},
+                                                  {"convective_term", 3},
+                                                  {"velocity_laplacian", 3},
+                                                  {"vorticity", 3}};
   for (const auto& [name, components] : expected) {
     EXPECT_EQ(array(vtu, name).components, components) << name;
     EXPECT_EQ(array(vtu, name).tuple_count(), vtu.point_count) << name;

@@ -17,14 +17,18 @@ namespace {
 // Pressure of the Ethier–Steinman flow at t = 0 (NOTES.md), a = π/4, d = π/2.
 double ethier_pressure(const Vec3& x) {
   const double a = std::numbers::pi / 4, d = std::numbers::pi / 2;
-  return -(a * a / 2) *
-         (std::exp(2 * a * x[0]) + std::exp(2 * a * x[1]) + std::exp(2 * a * x[2]) +
-          2 * std::sin(a * x[0] + d * x[1]) * std::cos(a * x[2] + d * x[0]) * std::exp(a * (x[1] + x[2])) +
-          2 * std::sin(a * x[1] + d * x[2]) * std::cos(a * x[0] + d * x[1]) * std::exp(a * (x[2] + x[0])) +
-          2 * std::sin(a * x[2] + d * x[0]) * std::cos(a * x[1] + d * x[2]) * std::exp(a * (x[0] + x[1])));
+  return -(a * a / 2) * (std::exp(2 * a * x[0]) + std::exp(2 * a * x[1]) + std::exp(2 * a * x[2]) +
+                         2 * std::sin(a * x[0] + d * x[1]) * std::cos(a * x[2] + d * x[0]) *
+                             std::exp(a * (x[1] + x[2])) +
+                         2 * std::sin(a * x[1] + d * x[2]) * std::cos(a * x[0] + d * x[1]) *
+                             std::exp(a * (x[2] + x[0])) +
+                         2 * std::sin(a * x[2] + d * x[0]) * std::cos(a * x[1] + d * x[2]) *
+                             std::exp(a * (x[0] + x[1])));
 }
 
-Vec3 unit(int j) { return Vec3::Unit(j); }
+Vec3 unit(int j) {
+  return Vec3::Unit(j);
+}
 
 }  // namespace
 
@@ -41,8 +45,9 @@ TEST(TestFields, GradientAndLaplacianMatchFiniteDifferences) {
       // ε|u|/h ~ 1e-11 · scale: 1e-8 · scale has a wide margin.
       const double h = 1e-5;
       for (int j = 0; j < 3; ++j) {
-        const Vec3 derivative =
-            (evaluate(field, x + h * unit(j)).velocity - evaluate(field, x - h * unit(j)).velocity) / (2 * h);
+        const Vec3 derivative = (evaluate(field, x + h * unit(j)).velocity -
+                                 evaluate(field, x - h * unit(j)).velocity) /
+                                (2 * h);
         EXPECT_LT((derivative - s.gradient.col(j)).norm(), 1e-8 * scale);
       }
       // Second differences, step 1e-3: truncation h²/12 |u''''| ~ 1e-7 · scale, round-off
@@ -51,7 +56,8 @@ TEST(TestFields, GradientAndLaplacianMatchFiniteDifferences) {
       Vec3 laplacian = Vec3::Zero();
       for (int j = 0; j < 3; ++j) {
         laplacian += (evaluate(field, x + k * unit(j)).velocity - 2 * s.velocity +
-                      evaluate(field, x - k * unit(j)).velocity) / (k * k);
+                      evaluate(field, x - k * unit(j)).velocity) /
+                     (k * k);
       }
       EXPECT_LT((laplacian - s.laplacian).norm(), 1e-5 * scale * scale);
       EXPECT_LT((s.convective - s.gradient * s.velocity).norm(), 1e-14 * scale * scale);
@@ -72,7 +78,8 @@ TEST(TestFields, EthierSteinmanSolvesNavierStokes) {
     Vec3 pressure_gradient;
     const double h = 1e-5;
     for (int j = 0; j < 3; ++j) {
-      pressure_gradient[j] = (ethier_pressure(x + h * unit(j)) - ethier_pressure(x - h * unit(j))) / (2 * h);
+      pressure_gradient[j] =
+          (ethier_pressure(x + h * unit(j)) - ethier_pressure(x - h * unit(j))) / (2 * h);
     }
     EXPECT_LT((s.convective + pressure_gradient).norm(), 1e-7 * scale);
   }

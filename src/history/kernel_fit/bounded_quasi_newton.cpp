@@ -15,9 +15,9 @@ namespace riley::history {
 namespace {
 
 struct CurvaturePair {
-  Eigen::VectorXd step;      // s = x_{k+1} − x_k
-  Eigen::VectorXd change;    // y = ∇f_{k+1} − ∇f_k
-  double inverse_product;    // 1 / (sᵀy)
+  Eigen::VectorXd step;    // s = x_{k+1} − x_k
+  Eigen::VectorXd change;  // y = ∇f_{k+1} − ∇f_k
+  double inverse_product;  // 1 / (sᵀy)
 };
 
 Eigen::VectorXd project(const Eigen::VectorXd& x, const Eigen::VectorXd& lower,

@@ -18,14 +18,14 @@ namespace riley::history {
 using SmoothObjective = std::function<double(const Eigen::VectorXd& x, Eigen::VectorXd& gradient)>;
 
 struct QuasiNewtonSettings {
-  int memory = 12;                 // stored (s, y) pairs
+  int memory = 12;  // stored (s, y) pairs
   int max_iterations = 2000;
   // Stop when |projected gradient|_∞ ≤ gradient_tolerance · |f| (the costs here are small positive
   // numbers, so both tolerances are relative to f), or when f decreased by less than
   // value_tolerance · |f| over the last 5 iterations, or when no descent step is found.
   double gradient_tolerance = 1e-10;
   double value_tolerance = 1e-12;
-  double first_step = 0.1;         // |first step|_∞, before any curvature is known
+  double first_step = 0.1;  // |first step|_∞, before any curvature is known
 };
 
 struct QuasiNewtonResult {

@@ -32,9 +32,12 @@ double box_qp_kkt_violation(const Eigen::MatrixXd& matrix, const Eigen::VectorXd
     const bool at_lower = x(i) == lower(i);
     const bool at_upper = x(i) == upper(i);
     double v = std::abs(gradient(i));
-    if (at_lower && at_upper) v = 0.0;               // a fixed variable
-    else if (at_lower) v = std::max(0.0, -gradient(i));
-    else if (at_upper) v = std::max(0.0, gradient(i));
+    if (at_lower && at_upper)
+      v = 0.0;  // a fixed variable
+    else if (at_lower)
+      v = std::max(0.0, -gradient(i));
+    else if (at_upper)
+      v = std::max(0.0, gradient(i));
     violation = std::max(violation, v);
   }
   return violation / gradient_scale(linear);
@@ -60,8 +63,10 @@ BoxQpResult solve_box_qp(const Eigen::MatrixXd& matrix, const Eigen::VectorXd& l
   x = x.cwiseMax(lower).cwiseMin(upper);
   std::vector<Bound> working(static_cast<std::size_t>(n), Bound::free);
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (x(i) == lower(i)) working[static_cast<std::size_t>(i)] = Bound::lower;
-    else if (x(i) == upper(i)) working[static_cast<std::size_t>(i)] = Bound::upper;
+    if (x(i) == lower(i))
+      working[static_cast<std::size_t>(i)] = Bound::lower;
+    else if (x(i) == upper(i))
+      working[static_cast<std::size_t>(i)] = Bound::upper;
   }
 
   // Multipliers below this are rounding, not a reason to release a bound (avoids cycling).
@@ -83,7 +88,8 @@ BoxQpResult solve_box_qp(const Eigen::MatrixXd& matrix, const Eigen::VectorXd& l
       for (Eigen::Index r = 0; r < f; ++r) {
         rhs(r) = -gradient(free[static_cast<std::size_t>(r)]);
         for (Eigen::Index c = 0; c < f; ++c) {
-          block(r, c) = matrix(free[static_cast<std::size_t>(r)], free[static_cast<std::size_t>(c)]);
+          block(r, c) =
+              matrix(free[static_cast<std::size_t>(r)], free[static_cast<std::size_t>(c)]);
         }
       }
       Eigen::VectorXd step = block.ldlt().solve(rhs);
@@ -123,9 +129,7 @@ BoxQpResult solve_box_qp(const Eigen::MatrixXd& matrix, const Eigen::VectorXd& l
     for (Eigen::Index i = 0; i < n; ++i) {
       const Bound bound = working[static_cast<std::size_t>(i)];
       if (lower(i) == upper(i)) continue;
-      const double violation = bound == Bound::lower   ? -g(i)
-                               : bound == Bound::upper ? g(i)
-                                                       : 0.0;
+      const double violation = bound == Bound::lower ? -g(i) : bound == Bound::upper ? g(i) : 0.0;
       if (violation > worst) {
         worst = violation;
         release = i;

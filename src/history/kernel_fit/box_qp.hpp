@@ -13,9 +13,9 @@ namespace riley::history {
 
 struct BoxQpResult {
   Eigen::VectorXd x;
-  double value = 0.0;     // ½ xᵀAx − bᵀx
+  double value = 0.0;  // ½ xᵀAx − bᵀx
   int iterations = 0;
-  bool converged = false; // the KKT conditions hold (see box_qp_kkt_violation)
+  bool converged = false;  // the KKT conditions hold (see box_qp_kkt_violation)
 };
 
 // `start` (optional, clamped into the box) warm-starts the working set.

@@ -10,7 +10,8 @@ namespace riley::history {
 
 std::vector<double> seeding_heuristic(const std::vector<double>& previous_times) {
   const std::size_t previous = previous_times.size();
-  if (previous == 0) throw std::invalid_argument("seeding_heuristic: needs the optimum for m − 1 ≥ 1");
+  if (previous == 0)
+    throw std::invalid_argument("seeding_heuristic: needs the optimum for m − 1 ≥ 1");
   std::vector<double> seeds;
   seeds.reserve(previous + 1);
   seeds.push_back(previous_times.front());
@@ -27,9 +28,12 @@ std::vector<double> insert_time(const std::vector<double>& previous_times, std::
   }
   std::vector<double> times = previous_times;
   double inserted;
-  if (position == 0) inserted = 0.25 * previous_times.front();
-  else if (position == previous_times.size()) inserted = 8.0 * previous_times.back();
-  else inserted = std::sqrt(previous_times[position - 1] * previous_times[position]);
+  if (position == 0)
+    inserted = 0.25 * previous_times.front();
+  else if (position == previous_times.size())
+    inserted = 8.0 * previous_times.back();
+  else
+    inserted = std::sqrt(previous_times[position - 1] * previous_times[position]);
   times.insert(times.begin() + static_cast<std::ptrdiff_t>(position), inserted);
   return times;
 }
@@ -44,7 +48,8 @@ double FitRandom::normal() {
   return radius * std::cos(2.0 * std::numbers::pi * uniform());
 }
 
-std::vector<double> random_start(const std::vector<double>& incumbent, int index, FitRandom& random) {
+std::vector<double> random_start(const std::vector<double>& incumbent, int index,
+                                 FitRandom& random) {
   const std::size_t m = incumbent.size();
   if (m == 0) throw std::invalid_argument("random_start: empty incumbent");
   std::vector<double> times(m);
@@ -56,8 +61,8 @@ std::vector<double> random_start(const std::vector<double>& incumbent, int index
     times[0] = random.uniform();  // thesis: t̃_1^1 random in (0, 1]
   } else {
     // Mean ratio of successive times of the incumbent (log-average), at least 2.
-    const double mean_log_ratio =
-        std::max(std::log(2.0), std::log(incumbent.back() / incumbent.front()) / static_cast<double>(m - 1));
+    const double mean_log_ratio = std::max(
+        std::log(2.0), std::log(incumbent.back() / incumbent.front()) / static_cast<double>(m - 1));
     const double low = std::log(1.5);
     const double high = 2.0 * mean_log_ratio - low;
     double log_time = std::log(0.05) + random.uniform() * (std::log(1.0) - std::log(0.05));

@@ -34,6 +34,7 @@ class FitRandom {
 // even indices perturb ln t̃ of the incumbent by N(0, σ²) with σ cycling through 0.1, 0.3, 0.6,
 // 1.0; odd ones draw a geometric sequence t̃_1 ~ logU(0.05, 1), ratios ~ logU(1.5, r̄²/1.5)
 // around the incumbent's mean ratio r̄ (≥ 2). For m = 1 (no incumbent): t̃ ~ U(0, 1] (thesis).
-std::vector<double> random_start(const std::vector<double>& incumbent, int index, FitRandom& random);
+std::vector<double> random_start(const std::vector<double>& incumbent, int index,
+                                 FitRandom& random);
 
 }  // namespace riley::history

@@ -32,7 +32,8 @@ TailTerms tail_terms(const Eigen::VectorXd& a, const Eigen::VectorXd& t) {
 
 double error_value(const TailTerms& k, double tau) {
   double tail = 0.0;
-  for (std::size_t i = 0; i < k.rate.size(); ++i) tail += k.amplitude[i] * std::exp(-k.rate[i] * tau);
+  for (std::size_t i = 0; i < k.rate.size(); ++i)
+    tail += k.amplitude[i] * std::exp(-k.rate[i] * tau);
   return 1.0 / std::sqrt(tau) - tail;
 }
 
@@ -60,8 +61,10 @@ double refine_zero(const TailTerms& k, double low, double high, bool low_negativ
   for (int iteration = 0; iteration < 100; ++iteration) {
     const double slope = error_slope(k, x);
     if (slope == 0.0) return x;
-    if ((slope < 0.0) == low_negative) low = x;
-    else high = x;
+    if ((slope < 0.0) == low_negative)
+      low = x;
+    else
+      high = x;
     const double curvature = error_curvature(k, x);
     double next = curvature != 0.0 ? x - slope / curvature : 0.5 * (low + high);
     if (!(next > low && next < high)) next = 0.5 * (low + high);
@@ -76,7 +79,8 @@ std::vector<double> error_extrema(const TailTerms& k, int samples_per_decade) {
   double largest = 1.0;
   for (const double rate : k.rate) largest = std::max(largest, 0.5 / rate);
   const double far = 100.0 * largest;
-  const int samples = std::max(1, static_cast<int>(std::ceil(std::log10(far) * samples_per_decade)));
+  const int samples =
+      std::max(1, static_cast<int>(std::ceil(std::log10(far) * samples_per_decade)));
   const double ratio = std::pow(far, 1.0 / samples);
   std::vector<double> extrema;
   double left = 1.0;
@@ -93,7 +97,9 @@ std::vector<double> error_extrema(const TailTerms& k, int samples_per_decade) {
   return extrema;
 }
 
-double sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+double sign(double x) {
+  return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
+}
 
 }  // namespace
 

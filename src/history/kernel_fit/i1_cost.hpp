@@ -36,10 +36,10 @@ struct I1CostSettings {
 };
 
 struct I1CostGradient {
-  double value = 0.0;          // I_1 with the smoothed window term
-  Eigen::VectorXd weights;     // ∂/∂a_i
-  Eigen::VectorXd log_times;   // ∂/∂ln t̃_i
-  int extrema = 0;             // q
+  double value = 0.0;         // I_1 with the smoothed window term
+  Eigen::VectorXd weights;    // ∂/∂a_i
+  Eigen::VectorXd log_times;  // ∂/∂ln t̃_i
+  int extrema = 0;            // q
 };
 
 // a_i, t̃_i (t̃_i > 0); the gradient vectors are sized m.

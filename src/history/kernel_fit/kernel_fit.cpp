@@ -57,7 +57,8 @@ class SmoothFitter {
   SmoothFitter(SmoothKernelCost cost, double max_weight) : cost_(cost), max_weight_(max_weight) {}
 
   // a minimizing the form over 0 ≤ a ≤ a_max, warm-started from `warm` if sized.
-  Eigen::VectorXd optimal_weights(const TailQuadraticForm& form, const Eigen::VectorXd& warm) const {
+  Eigen::VectorXd optimal_weights(const TailQuadraticForm& form,
+                                  const Eigen::VectorXd& warm) const {
     const Eigen::Index m = form.linear.size();
     const BoxQpResult qp =
         solve_box_qp(form.matrix.cast<double>(), form.linear.cast<double>(),
@@ -120,7 +121,8 @@ class I1Fitter {
       best = on_kink;
       if (is_kink_minimum(on_kink)) return best;
     }
-    for (const double relative : {1e-2, 1e-4, 1e-6, 1e-8}) best = smoothed_search(best, relative, 1000);
+    for (const double relative : {1e-2, 1e-4, 1e-6, 1e-8})
+      best = smoothed_search(best, relative, 1000);
     return best;
   }
 
@@ -135,7 +137,9 @@ class I1Fitter {
     NelderMeadSettings settings;
     settings.max_evaluations = 500 * static_cast<int>(2 * m);
     const NelderMeadResult r = minimize_nelder_mead(
-        [&](const Eigen::VectorXd& y) { return exact(y.head(m), y.tail(m).array().exp().matrix()); },
+        [&](const Eigen::VectorXd& y) {
+          return exact(y.head(m), y.tail(m).array().exp().matrix());
+        },
         x, step, lower(m), upper(m), settings);
     Candidate c{r.x.head(m), r.x.tail(m).array().exp().matrix(), r.value};
     return c.value < start.value ? c : start;
@@ -165,7 +169,8 @@ class I1Fitter {
     settings.max_iterations = iterations;
     Eigen::VectorXd x(2 * m);
     x << start.a, start.t.array().log().matrix();
-    const QuasiNewtonResult r = minimize_bounded_quasi_newton(objective, x, lower(m), upper(m), settings);
+    const QuasiNewtonResult r =
+        minimize_bounded_quasi_newton(objective, x, lower(m), upper(m), settings);
     const Candidate c = candidate(r.x);
     return c.value < start.value ? c : start;
   }
@@ -187,8 +192,8 @@ class I1Fitter {
       const I1CostGradient g = i1_cost_gradient(a, t, cost_settings);
       const double ga = g.weights.dot(a);
       gradient.head(m) = (g.weights - ga * k) / scale;
-      gradient.tail(m) = g.log_times -
-                         ga * (a.array() * k.array() * (0.5 / t.array() - 0.5)).matrix();
+      gradient.tail(m) =
+          g.log_times - ga * (a.array() * k.array() * (0.5 / t.array() - 0.5)).matrix();
       return g.value;
     };
     QuasiNewtonSettings settings;
@@ -199,7 +204,8 @@ class I1Fitter {
     Eigen::VectorXd lower_y = lower(m);
     Eigen::VectorXd upper_y = upper(m);
     upper_y.head(m).setConstant(std::numeric_limits<double>::infinity());
-    const QuasiNewtonResult r = minimize_bounded_quasi_newton(objective, y, lower_y, upper_y, settings);
+    const QuasiNewtonResult r =
+        minimize_bounded_quasi_newton(objective, y, lower_y, upper_y, settings);
     const Eigen::VectorXd t = r.x.tail(m).array().exp().matrix();
     const double scale = window_values(t).dot(r.x.head(m));
     Candidate c{r.x.head(m) / scale, t, 0.0};
@@ -243,7 +249,8 @@ class I1Fitter {
   }
   Eigen::VectorXd upper(Eigen::Index m) const {
     Eigen::VectorXd u(2 * m);
-    u << Eigen::VectorXd::Constant(m, max_weight_), Eigen::VectorXd::Constant(m, std::log(kLongestTime));
+    u << Eigen::VectorXd::Constant(m, max_weight_),
+        Eigen::VectorXd::Constant(m, std::log(kLongestTime));
     return u;
   }
   double max_weight_;
@@ -297,17 +304,21 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 std::string_view kernel_fit_cost_name(KernelFitCost cost) {
   switch (cost) {
-    case KernelFitCost::i1: return "i1";
-    case KernelFitCost::i2: return "i2";
-    case KernelFitCost::i2t: return "i2t";
-    case KernelFitCost::i2th: return "i2th";
+    case KernelFitCost::i1:
+      return "i1";
+    case KernelFitCost::i2:
+      return "i2";
+    case KernelFitCost::i2t:
+      return "i2t";
+    case KernelFitCost::i2th:
+      return "i2th";
   }
   return "?";
 }
 
 KernelFitCost parse_kernel_fit_cost(std::string_view name) {
-  for (const KernelFitCost c : {KernelFitCost::i1, KernelFitCost::i2, KernelFitCost::i2t,
-                                KernelFitCost::i2th}) {
+  for (const KernelFitCost c :
+       {KernelFitCost::i1, KernelFitCost::i2, KernelFitCost::i2t, KernelFitCost::i2th}) {
     if (name == kernel_fit_cost_name(c)) return c;
   }
   throw std::invalid_argument("unknown kernel-fit cost \"" + std::string(name) +

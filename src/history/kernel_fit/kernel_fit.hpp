@@ -42,21 +42,21 @@ KernelFitCost parse_kernel_fit_cost(std::string_view name);
 
 struct KernelFitSettings {
   KernelFitCost cost = KernelFitCost::i2t;
-  int exponentials = 10;               // m (i2th: must equal fixed_times.size() or be 0)
-  std::vector<double> fixed_times;     // i2th: the given T̃_i (Eq. 3.46)
-  int restarts = 24;                   // random starts per m, besides the seeded ones
+  int exponentials = 10;            // m (i2th: must equal fixed_times.size() or be 0)
+  std::vector<double> fixed_times;  // i2th: the given T̃_i (Eq. 3.46)
+  int restarts = 24;                // random starts per m, besides the seeded ones
   std::uint64_t seed = 1;
-  double max_weight = 1.0;             // a_max: 0 ≤ a_i ≤ a_max (Eq. 3.42)
+  double max_weight = 1.0;  // a_max: 0 ≤ a_i ≤ a_max (Eq. 3.42)
 };
 
 struct KernelFit {
-  KernelTable table;            // a_i, t̃_i sorted by t̃ (name: "fit")
+  KernelTable table;  // a_i, t̃_i sorted by t̃ (name: "fit")
   KernelFitCost cost = KernelFitCost::i2t;
-  double cost_value = 0.0;      // the minimized cost (I_1, I_2, I_2t or I_2tH)
-  double bound_i1 = 0.0;        // I_1 (Eq. 3.41) by history::i1_bound
-  double cost_i2t = 0.0;        // I_2t of the result (history::i2t_cost), for comparison
-  int local_searches = 0;       // local optimizations run for this m
-  double seconds = 0.0;         // wall time for this m
+  double cost_value = 0.0;  // the minimized cost (I_1, I_2, I_2t or I_2tH)
+  double bound_i1 = 0.0;    // I_1 (Eq. 3.41) by history::i1_bound
+  double cost_i2t = 0.0;    // I_2t of the result (history::i2t_cost), for comparison
+  int local_searches = 0;   // local optimizations run for this m
+  double seconds = 0.0;     // wall time for this m
 };
 
 // Called after each m of a sequence.

@@ -18,8 +18,8 @@ namespace {
 using core::InputError;
 
 constexpr std::array<std::string_view, 11> kKnownKeys{
-    "a",          "t",        "bound_i1", "cost", "exponentials", "cost_value",
-    "cost_i2t",   "max_weight", "restarts", "seed", "generated_by"};
+    "a",        "t",          "bound_i1", "cost", "exponentials", "cost_value",
+    "cost_i2t", "max_weight", "restarts", "seed", "generated_by"};
 
 std::string position(const std::string& source, const toml::node& node) {
   const toml::source_position& begin = node.source().begin;
@@ -35,13 +35,15 @@ std::vector<double> number_array(const toml::table& root, std::string_view key,
   }
   const toml::array* array = node->as_array();
   if (array == nullptr || array->empty()) {
-    throw InputError(position(source, *node), fmt::format("`{}` must be a non-empty array of numbers", key));
+    throw InputError(position(source, *node),
+                     fmt::format("`{}` must be a non-empty array of numbers", key));
   }
   std::vector<double> values;
   for (const toml::node& element : *array) {
     const std::optional<double> value = element.value<double>();
     if (!value || !element.is_number() || !std::isfinite(*value)) {
-      throw InputError(position(source, element), fmt::format("`{}` must contain finite numbers", key));
+      throw InputError(position(source, element),
+                       fmt::format("`{}` must contain finite numbers", key));
     }
     values.push_back(*value);
   }
@@ -63,11 +65,12 @@ KernelTable parse_kernel_table_toml(std::string_view text, const std::string& so
     bool known = false;
     for (const std::string_view k : kKnownKeys) known = known || key.str() == k;
     if (!known) {
-      throw InputError(position(source, node),
-                       fmt::format("unknown key `{}` in a kernel table (expected a, t and optionally "
-                                   "bound_i1, cost, exponentials, cost_value, cost_i2t, max_weight, "
-                                   "restarts, seed, generated_by)",
-                                   key.str()));
+      throw InputError(
+          position(source, node),
+          fmt::format("unknown key `{}` in a kernel table (expected a, t and optionally "
+                      "bound_i1, cost, exponentials, cost_value, cost_i2t, max_weight, "
+                      "restarts, seed, generated_by)",
+                      key.str()));
     }
   }
   KernelTable table;
@@ -127,8 +130,9 @@ std::string kernel_table_toml(const KernelFit& fit, const KernelTableFileInfo& i
   std::string out;
   out += "# Exponential tail of the Boussinesq-Basset kernel (thesis Sec. 3.3.2, Eq. 3.38):\n";
   out += "#   K_T(tau) = sum_i a_i sqrt(e / t_i) exp(-tau / (2 t_i)),  t_i = t[i] * t_w.\n";
-  out += fmt::format("# Minimizes the {} cost subject to 0 <= a_i <= {:.17g}, t_i > 0 (Eq. 3.42).\n",
-                     kernel_fit_cost_name(fit.cost), info.max_weight);
+  out +=
+      fmt::format("# Minimizes the {} cost subject to 0 <= a_i <= {:.17g}, t_i > 0 (Eq. 3.42).\n",
+                  kernel_fit_cost_name(fit.cost), info.max_weight);
   out += "# Use in a case: [forces.history] coefficients = \"file:<this file>\".\n";
   if (!info.generated_by.empty()) out += fmt::format("generated_by = \"{}\"\n", info.generated_by);
   out += fmt::format("cost = \"{}\"\n", kernel_fit_cost_name(fit.cost));

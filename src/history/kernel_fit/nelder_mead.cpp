@@ -41,19 +41,22 @@ NelderMeadResult minimize_nelder_mead(const ValueObjective& objective, const Eig
 
   std::vector<Eigen::VectorXd> vertex(static_cast<std::size_t>(n) + 1, start);
   std::vector<double> value(vertex.size());
-  for (Eigen::Index i = 0; i < n; ++i) vertex[static_cast<std::size_t>(i) + 1](i) += initial_step(i);
+  for (Eigen::Index i = 0; i < n; ++i)
+    vertex[static_cast<std::size_t>(i) + 1](i) += initial_step(i);
   for (std::size_t k = 0; k < vertex.size(); ++k) value[k] = penalized(vertex[k]);
 
   std::vector<std::size_t> order(vertex.size());
   while (result.evaluations < settings.max_evaluations) {
     std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return value[p] < value[q]; });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t p, std::size_t q) { return value[p] < value[q]; });
     const std::size_t best = order.front();
     const std::size_t worst = order.back();
     const std::size_t second_worst = order[order.size() - 2];
 
     double size = 0.0;
-    for (const Eigen::VectorXd& v : vertex) size = std::max(size, (v - vertex[best]).lpNorm<Eigen::Infinity>());
+    for (const Eigen::VectorXd& v : vertex)
+      size = std::max(size, (v - vertex[best]).lpNorm<Eigen::Infinity>());
     if (value[worst] - value[best] <= settings.value_tolerance * std::abs(value[best]) &&
         size <= settings.size_tolerance) {
       break;
@@ -101,8 +104,8 @@ NelderMeadResult minimize_nelder_mead(const ValueObjective& objective, const Eig
       value[k] = penalized(vertex[k]);
     }
   }
-  const std::size_t best = static_cast<std::size_t>(
-      std::min_element(value.begin(), value.end()) - value.begin());
+  const std::size_t best =
+      static_cast<std::size_t>(std::min_element(value.begin(), value.end()) - value.begin());
   result.x = vertex[best].cwiseMax(lower).cwiseMin(upper);
   result.value = objective(result.x);
   ++result.evaluations;

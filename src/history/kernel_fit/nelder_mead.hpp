@@ -16,7 +16,7 @@ using ValueObjective = std::function<double(const Eigen::VectorXd& x)>;
 struct NelderMeadSettings {
   int max_evaluations = 20000;
   double value_tolerance = 1e-13;  // stop when the simplex values spread by less than this · |f|
-  double size_tolerance = 1e-12;   // …and its vertices by less than this (absolute, per component)
+  double size_tolerance = 1e-12;  // …and its vertices by less than this (absolute, per component)
 };
 
 struct NelderMeadResult {

@@ -54,7 +54,8 @@ KernelTable shipped_kernel_table(std::string_view name, int exponentials) {
   if (set != nullptr) {
     for (const ShippedKernelTableText& entry : shipped_kernel_table_texts()) {
       if (entry.cost == set->cost && entry.exponentials == exponentials) {
-        KernelTable table = parse_kernel_table_toml(entry.text, std::string("data/kernel_tables/") + entry.file);
+        KernelTable table =
+            parse_kernel_table_toml(entry.text, std::string("data/kernel_tables/") + entry.file);
         table.name = std::string(name);
         return table;
       }
@@ -63,9 +64,10 @@ KernelTable shipped_kernel_table(std::string_view name, int exponentials) {
   const std::vector<int> sizes = shipped_kernel_table_sizes(name);
   std::string available;
   for (const int m : sizes) available += (available.empty() ? "" : ", ") + std::to_string(m);
-  throw std::invalid_argument("kernel table \"" + std::string(name) + "\" has no set with m = " +
-                              std::to_string(exponentials) +
-                              (available.empty() ? std::string(" (none shipped)") : " (shipped: m = " + available + ")"));
+  throw std::invalid_argument(
+      "kernel table \"" + std::string(name) +
+      "\" has no set with m = " + std::to_string(exponentials) +
+      (available.empty() ? std::string(" (none shipped)") : " (shipped: m = " + available + ")"));
 }
 
 }  // namespace riley::history

@@ -12,8 +12,9 @@ using LD = long double;
 constexpr LD kPi = std::numbers::pi_v<LD>;
 constexpr LD kE = std::numbers::e_v<LD>;
 
-// u(λ) = e^{−λ} − √(πλ) erfc(√λ) = ∫_1^∞ ½ τ^{−3/2} e^{−λτ} dτ, the I_2 cross integral C_i / q_i. For large λ the two terms cancel to O(e^{−λ}/(2λ)); there the asymptotic
-// series of erfc (Abramowitz & Stegun 7.1.23) gives u = e^{−λ} Σ_{n≥1} (−1)^{n+1} (2n−1)!!/(2λ)^n.
+// u(λ) = e^{−λ} − √(πλ) erfc(√λ) = ∫_1^∞ ½ τ^{−3/2} e^{−λτ} dτ, the I_2 cross integral C_i / q_i.
+// For large λ the two terms cancel to O(e^{−λ}/(2λ)); there the asymptotic series of erfc
+// (Abramowitz & Stegun 7.1.23) gives u = e^{−λ} Σ_{n≥1} (−1)^{n+1} (2n−1)!!/(2λ)^n.
 LD i2_cross_factor(LD lambda) {
   if (lambda < 200.0L) {
     return std::exp(-lambda) - std::sqrt(kPi * lambda) * std::erfc(std::sqrt(lambda));
@@ -63,7 +64,8 @@ PairIntegral cross_integral(SmoothKernelCost cost, LD lambda) {
 
 }  // namespace
 
-TailQuadraticForm tail_quadratic_form(SmoothKernelCost cost, const std::vector<double>& t_normalized,
+TailQuadraticForm tail_quadratic_form(SmoothKernelCost cost,
+                                      const std::vector<double>& t_normalized,
                                       bool with_derivatives) {
   const Eigen::Index m = static_cast<Eigen::Index>(t_normalized.size());
   std::vector<LD> lambda(t_normalized.size());

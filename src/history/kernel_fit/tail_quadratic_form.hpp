@@ -32,9 +32,9 @@ using LongDoubleMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynam
 using LongDoubleVector = Eigen::Matrix<long double, Eigen::Dynamic, 1>;
 
 struct TailQuadraticForm {
-  LongDoubleMatrix matrix;       // A (m × m)
-  LongDoubleVector linear;       // B
-  long double constant = 0.0L;   // c
+  LongDoubleMatrix matrix;      // A (m × m)
+  LongDoubleVector linear;      // B
+  long double constant = 0.0L;  // c
   // ∂A_ij/∂s_i with j held fixed (the derivative through the first index only; for i = j it is
   // half the total derivative of A_ii), and ∂B_i/∂s_i, s_i = ln t̃_i.
   LongDoubleMatrix matrix_row_derivative;
@@ -42,7 +42,8 @@ struct TailQuadraticForm {
 };
 
 // The form for the times t̃ (all > 0). Derivatives are computed only when asked.
-TailQuadraticForm tail_quadratic_form(SmoothKernelCost cost, const std::vector<double>& t_normalized,
+TailQuadraticForm tail_quadratic_form(SmoothKernelCost cost,
+                                      const std::vector<double>& t_normalized,
                                       bool with_derivatives = true);
 
 // ½ aᵀ A a − Bᵀ a + c.
@@ -52,7 +53,7 @@ long double quadratic_form_value(const TailQuadraticForm& form, const Eigen::Vec
 // ∂I/∂s_i = a_i (Σ_j (∂A_ij/∂s_i) a_j − ∂B_i/∂s_i) (A symmetric: both indices contribute equally).
 struct SmoothCostGradient {
   double value = 0.0;
-  Eigen::VectorXd weights;  // ∂I/∂a_i
+  Eigen::VectorXd weights;    // ∂I/∂a_i
   Eigen::VectorXd log_times;  // ∂I/∂ln t̃_i
 };
 SmoothCostGradient smooth_cost_gradient(const TailQuadraticForm& form, const Eigen::VectorXd& a);
