@@ -4,7 +4,7 @@
 Reads the CSV of bench_mre_cost_vs_time (method,particles,t,wall_per_simulated_second,
 history_bytes_per_particle; several files may be given) and plots, for each method, the wall time
 per simulated second against simulated time (log scale), with the history memory per particle on a
-second panel. Prints per method: the mean and spread once the window is full (t >= 1 s) and, for
+second panel. Prints per method: the median and spread after the first simulated second (t >= 2 s; the first includes start-up) and, for
 "full", a least-squares line c0 + c1 t through its points and its value at --extrapolate-to
 (the full method's cost grows linearly: every step sums over all past steps).
 
@@ -45,19 +45,22 @@ def main():
     for method, s in sorted(series.items()):
         cost_ax.semilogy(s["t"], s["wall"], "o-", ms=3, label=method)
         mem_ax.plot(s["t"], s["bytes"] / 1024.0, "o-", ms=3, label=method)
-        steady = s["wall"][s["t"] >= 1.0]
+        steady = s["wall"][s["t"] >= 2.0]
         if method == "full":
             c1, c0 = np.polyfit(s["t"], s["wall"], 1)
             end = args.extrapolate_to
             print(f"full: wall per simulated s = {c0:.3g} + {c1:.3g} t (fit over "
                   f"t <= {s['t'].max():.0f} s); at t = {end:.0f} s: {c0 + c1 * end:.3g} s")
         elif steady.size:
-            print(f"{method}: mean {steady.mean():.3g} s per simulated s, "
-                  f"min {steady.min():.3g}, max {steady.max():.3g} "
-                  f"(spread ±{100 * (steady.max() - steady.min()) / (2 * steady.mean()):.0f} %)")
+            median = np.median(steady)
+            within = np.mean(np.abs(steady / median - 1.0) <= 0.10)
+            first, last = np.median(steady[: steady.size // 4]), np.median(steady[-steady.size // 4:])
+            print(f"{method}: median {median:.3g} s per simulated s (min {steady.min():.3g}, "
+                  f"max {steady.max():.3g}); {100 * within:.0f} % of the seconds within ±10 % of "
+                  f"the median; median of the last quarter / first quarter = {last / first:.3f}")
     if "full" in series and "window_tail" in series:
         c1, c0 = np.polyfit(series["full"]["t"], series["full"]["wall"], 1)
-        wt = series["window_tail"]["wall"][series["window_tail"]["t"] >= 1.0].mean()
+        wt = np.median(series["window_tail"]["wall"][series["window_tail"]["t"] >= 2.0])
         end = args.extrapolate_to
         print(f"full / window_tail at t = {end:.0f} s (full extrapolated): "
               f"{(c0 + c1 * end) / wt:.0f}")

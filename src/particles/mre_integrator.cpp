@@ -369,35 +369,45 @@ void MreIntegrator::compute_forces(std::size_t g, std::size_t count, const Scrat
   const double added_mass = forces.added_mass ? added_mass_coefficient : 0.0;
   const bool laplacian = forces.faxen;
   const Vec3 gravity = forces.gravity;
-  for (std::size_t i = 0; i < count; ++i) {
-    const double a = radius[i];
-    const double volume = 4.0 / 3.0 * std::numbers::pi * a * a * a;
-    const double particle_mass = density[i] * volume;
-    const double fluid_mass = rho_f * volume;
-    const double weight = particle_mass - buoyancy * fluid_mass;
-    double acceleration[3] = {b.du_dt[0][i], b.du_dt[1][i], b.du_dt[2][i]};
-    double added[3] = {acceleration[0], acceleration[1], acceleration[2]};
-    double slip[3] = {b.u[0][i] - vx[i], b.u[1][i] - vy[i], b.u[2][i] - vz[i]};
-    if (laplacian) {
-      for (int d = 0; d < 3; ++d) {
-        added[d] += faxen_added_mass_factor * a * a * b.dlap_dt[d][i];
-        slip[d] += faxen_drag_factor * a * a * b.lap[d][i];
+  // One instance of the loop per kind of drag correction f(Re_d): Stokes (f = 1) gets its own,
+  // which the compiler vectorizes; the correlations are called per particle.
+  auto force_loop = [&](auto drag_correction_of) {
+#pragma omp simd
+    for (std::size_t i = 0; i < count; ++i) {
+      const double a = radius[i];
+      const double volume = 4.0 / 3.0 * std::numbers::pi * a * a * a;
+      const double particle_mass = density[i] * volume;
+      const double fluid_mass = rho_f * volume;
+      const double weight = particle_mass - buoyancy * fluid_mass;
+      double acceleration[3] = {b.du_dt[0][i], b.du_dt[1][i], b.du_dt[2][i]};
+      double added[3] = {acceleration[0], acceleration[1], acceleration[2]};
+      double slip[3] = {b.u[0][i] - vx[i], b.u[1][i] - vy[i], b.u[2][i] - vz[i]};
+      if (laplacian) {
+        for (int d = 0; d < 3; ++d) {
+          added[d] += faxen_added_mass_factor * a * a * b.dlap_dt[d][i];
+          slip[d] += faxen_drag_factor * a * a * b.lap[d][i];
+        }
       }
+      const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+      const double drag =
+          6.0 * std::numbers::pi * mu * a * drag_correction_of(2.0 * a * speed / nu);
+      double force[3];
+      for (int d = 0; d < 3; ++d) {
+        force[d] = weight * gravity[d] + undisturbed * fluid_mass * acceleration[d] +
+                   added_mass * fluid_mass * added[d] + drag * slip[d];
+      }
+      fxo[i] = fx[i];
+      fyo[i] = fy[i];
+      fzo[i] = fz[i];
+      fx[i] = force[0];
+      fy[i] = force[1];
+      fz[i] = force[2];
     }
-    const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
-    const double drag = 6.0 * std::numbers::pi * mu * a *
-                        drag_correction(forces.drag, 2.0 * a * speed / nu, forces.sphericity);
-    double force[3];
-    for (int d = 0; d < 3; ++d) {
-      force[d] = weight * gravity[d] + undisturbed * fluid_mass * acceleration[d] +
-                 added_mass * fluid_mass * added[d] + drag * slip[d];
-    }
-    fxo[i] = fx[i];
-    fyo[i] = fy[i];
-    fzo[i] = fz[i];
-    fx[i] = force[0];
-    fy[i] = force[1];
-    fz[i] = force[2];
+  };
+  if (forces.drag == DragLaw::stokes) {
+    force_loop([](double) { return 1.0; });
+  } else {
+    force_loop([&](double re_d) { return drag_correction(forces.drag, re_d, forces.sphericity); });
   }
   if (forces.shear_lift != ShearLiftLaw::none || forces.spin_lift != SpinLiftLaw::none) {
     for (std::size_t i = 0; i < count; ++i) {
