@@ -28,9 +28,23 @@ function(riley_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE riley_options GTest::gtest_main ${ARG_DEPENDS})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)  # tests/support/
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "RILEY_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endfunction()
+
+# riley_add_cli_test(<name> SOURCES ... DEPENDS ... LABELS ...): an end-to-end test that runs the
+# `riley` program (tests/support/riley_cli.hpp); it knows the program as RILEY_EXECUTABLE_PATH and
+# the source tree as RILEY_SOURCE_DIR_FALLBACK. Nothing is added when `riley` is not built.
+function(riley_add_cli_test name)
+  if(NOT TARGET riley)
+    return()
+  endif()
+  riley_add_test(${name} ${ARGN})
+  add_dependencies(${name} riley)
+  target_compile_definitions(${name} PRIVATE RILEY_EXECUTABLE_PATH="$<TARGET_FILE:riley>"
+    RILEY_SOURCE_DIR_FALLBACK="${CMAKE_SOURCE_DIR}")
 endfunction()
 
 # riley_add_benchmark(<name> SOURCES ... DEPENDS ...): a Google Benchmark executable in bin/.

@@ -1,17 +1,5 @@
 # End-to-end tests of the `riley` program: they run the executable on case files.
-if(NOT TARGET riley)
-  return()
-endif()
-add_executable(test_cli test_cli.cpp)
-target_link_libraries(test_cli PRIVATE riley_options riley_io GTest::gtest_main)
-set_target_properties(test_cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-add_dependencies(test_cli riley)
-target_compile_definitions(test_cli PRIVATE RILEY_EXECUTABLE_PATH="$<TARGET_FILE:riley>")
-gtest_discover_tests(test_cli DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit")
-# `riley kernel-fit` and coefficients = "file:PATH.toml" (tests/app/test_kernel_fit_cli.cpp).
-add_executable(test_kernel_fit_cli test_kernel_fit_cli.cpp)
-target_link_libraries(test_kernel_fit_cli PRIVATE riley_options riley_history GTest::gtest_main)
-set_target_properties(test_kernel_fit_cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-add_dependencies(test_kernel_fit_cli riley)
-target_compile_definitions(test_kernel_fit_cli PRIVATE RILEY_EXECUTABLE_PATH="$<TARGET_FILE:riley>")
-gtest_discover_tests(test_kernel_fit_cli DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit")
+riley_add_cli_test(test_cli SOURCES test_cli.cpp DEPENDS riley_io LABELS unit)
+# `riley kernel-fit` and coefficients = "file:PATH.toml".
+riley_add_cli_test(test_kernel_fit_cli SOURCES test_kernel_fit_cli.cpp DEPENDS riley_history
+  LABELS unit)

@@ -15,19 +15,17 @@
 #include <thread>
 
 #include "io/vtk_xml.hpp"
+#include "support/riley_cli.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;  // stdout and stderr
-};
+using Result = riley::test::CliResult;
+using riley::test::read_text;
 
 fs::path scratch() {
-  static const fs::path dir = fs::temp_directory_path() / ("riley_cli_" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  static const fs::path dir = riley::test::scratch_directory("riley_cli");
   return dir;
 }
 
@@ -36,26 +34,12 @@ std::string riley_executable() {
 }
 
 Result run(const std::string& arguments) {
-  const fs::path log = scratch() / "log.txt";
-  const std::string command = riley_executable() + " " + arguments + " > " + log.string() + " 2>&1";
-  const int raw = std::system(command.c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+  return riley::test::run_riley(arguments, scratch());
 }
 
 fs::path write_case(const std::string& name, const std::string& text) {
-  const fs::path file = scratch() / name;
-  std::ofstream(file) << text;
-  return file;
-}
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  riley::test::write_text(scratch() / name, text);
+  return scratch() / name;
 }
 
 // A small valid case: one particle settling in still water.
@@ -134,15 +118,15 @@ TEST(Cli, RunWritesOutputsAndTheResolvedCaseRepeatsIt) {
   const Result r = run("run " + file.string() + " --quiet -o " + first.string() +
                        " --set time.step=0.0005 --set forces.history.method=full");
   ASSERT_EQ(r.status, 0) << r.output;
-  const std::string trajectories = read(first / "trajectories.csv");
+  const std::string trajectories = read_text(first / "trajectories.csv");
   EXPECT_EQ(trajectories.substr(0, trajectories.find('\n')), "t,id,x,y,z,vx,vy,vz");
   // 101 output times × 2 particles + header.
   EXPECT_EQ(std::count(trajectories.begin(), trajectories.end(), '\n'), 1 + 2 * 101);
-  const std::string resolved = read(first / "case.resolved.toml");
+  const std::string resolved = read_text(first / "case.resolved.toml");
   EXPECT_NE(resolved.find("step = 0.0005"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("method = \"full\""), std::string::npos) << resolved;
   // The VTP series opens: the last file it lists has both particles.
-  const std::string pvd = read(first / "particles.pvd");
+  const std::string pvd = read_text(first / "particles.pvd");
   const std::size_t at = pvd.rfind("file=\"") + 6;
   const fs::path last_vtp = first / pvd.substr(at, pvd.find('"', at) - at);
   EXPECT_EQ(riley::io::read_vtk_xml(last_vtp).point_count, 2u);
@@ -152,7 +136,7 @@ TEST(Cli, RunWritesOutputsAndTheResolvedCaseRepeatsIt) {
   const Result again =
       run("run " + (first / "case.resolved.toml").string() + " --quiet -o " + second.string());
   ASSERT_EQ(again.status, 0) << again.output;
-  EXPECT_EQ(read(second / "trajectories.csv"), trajectories);
+  EXPECT_EQ(read_text(second / "trajectories.csv"), trajectories);
 }
 
 // Ctrl-C stops the run after the current step: exit status 130, and every file complete (the CSV
@@ -179,10 +163,10 @@ TEST(Cli, InterruptedRunLeavesCompleteFiles) {
   waitpid(child, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  const std::string csv = read(out / "trajectories.csv");
+  const std::string csv = read_text(out / "trajectories.csv");
   ASSERT_FALSE(csv.empty());
   EXPECT_EQ(csv.back(), '\n');
-  const std::string pvd = read(out / "particles.pvd");
+  const std::string pvd = read_text(out / "particles.pvd");
   EXPECT_NE(pvd.find("</VTKFile>"), std::string::npos);
   std::size_t at = 0;
   while ((at = pvd.find("file=\"", at)) != std::string::npos) {

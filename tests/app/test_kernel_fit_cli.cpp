@@ -15,37 +15,22 @@
 #include "history/kernel_error.hpp"
 #include "history/kernel_fit/kernel_table_file.hpp"
 #include "history/kernel_table.hpp"
+#include "support/riley_cli.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;  // stdout and stderr
-};
+using Result = riley::test::CliResult;
+using riley::test::write_text;
 
 fs::path scratch() {
-  static const fs::path dir =
-      fs::temp_directory_path() / ("riley_kernel_fit_cli_" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  static const fs::path dir = riley::test::scratch_directory("riley_kernel_fit_cli");
   return dir;
 }
 
 Result run(const std::string& arguments) {
-  const fs::path log = scratch() / "log.txt";
-  const std::string command =
-      std::string(RILEY_EXECUTABLE_PATH) + " " + arguments + " > " + log.string() + " 2>&1";
-  const int raw = std::system(command.c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
-}
-
-void write_text(const fs::path& file, const std::string& text) {
-  fs::create_directories(file.parent_path());
-  std::ofstream(file) << text;
+  return riley::test::run_riley(arguments, scratch());
 }
 
 // One particle settling in still water, with the window-tail history and the kernel table given.

@@ -14,42 +14,30 @@
 
 #include "io/vtk_xml.hpp"
 #include "mesh/box_mesh.hpp"
+#include "support/riley_cli.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
+using Result = riley::test::CliResult;
 
 fs::path scratch() {
-  static const fs::path dir =
-      fs::temp_directory_path() / ("riley_frozen_flow_" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  static const fs::path dir = riley::test::scratch_directory("riley_frozen_flow");
   return dir;
 }
 
 std::string read(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return riley::test::read_text(file);
 }
 
 Result run(const std::string& arguments) {
-  const fs::path log = scratch() / "log.txt";
-  const std::string command =
-      std::string(RILEY_EXECUTABLE_PATH) + " " + arguments + " > " + log.string() + " 2>&1";
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read(log)};
+  return riley::test::run_riley(arguments, scratch());
 }
 
 fs::path write_case(const std::string& name, const std::string& text) {
-  const fs::path file = scratch() / name;
-  std::ofstream(file) << text;
-  return file;
+  riley::test::write_text(scratch() / name, text);
+  return scratch() / name;
 }
 
 std::vector<std::string> split(const std::string& line) {

@@ -12,9 +12,4 @@ riley_add_test(test_dem_search_walls SOURCES test_neighbours_walls.cpp
 riley_add_test(test_dem_records SOURCES test_records.cpp
   DEPENDS riley_dem LABELS unit)
 # `riley run` on examples/dem/restitution.toml and on bad input (needs the riley program).
-if(TARGET riley)
-  riley_add_test(test_dem_cli SOURCES test_dem_cli.cpp LABELS unit)
-  add_dependencies(test_dem_cli riley)
-  target_compile_definitions(test_dem_cli PRIVATE RILEY_EXECUTABLE_PATH="$<TARGET_FILE:riley>"
-    RILEY_SOURCE_DIR_FALLBACK="${CMAKE_SOURCE_DIR}")
-endif()
+riley_add_cli_test(test_dem_cli SOURCES test_dem_cli.cpp LABELS unit)
