@@ -31,23 +31,9 @@ struct SpiralEnd {
 constexpr double kEnd = 20.0;
 
 SpiralEnd run_spiral(history::Method method, const history::KernelTable& kernel) {
-  particles::MreModel model;
-  model.fluid.density = 1000.0;
-  model.fluid.kinematic_viscosity = 2e-4;
-  model.forces.gravity = Vec3::Zero();
-  model.forces.drag = particles::DragLaw::stokes;
-  model.history.method = method;
-  model.history.order = 2;
-  model.history.window = 0.1;
-  model.history.kernel = kernel;
-  flows::SolidBodyRotationParameters rotation;
-  rotation.angular_velocity = Vec3(0, 0, 1);
-  const flows::SolidBodyRotation flow(rotation);
-  particles::Release release;
-  release.positions = {Vec3(1, 0, 0)};
-  release.radius = 0.0134164;
-  release.density = 1500.0;
-  const auto samples = run_single(flow, model, release, 0.005, kEnd);
+  const flows::SolidBodyRotation flow(testing_support::candelier_rotation());
+  const auto samples = run_single(flow, testing_support::candelier_model(method, kernel),
+                                  testing_support::candelier_release(), 0.005, kEnd);
   const reference::CandelierSolution exact(reference::CandelierParameters{},
                                            reference::BassetHistory::included);
   return {samples.back().position, exact.distance_from_axis(kEnd)};

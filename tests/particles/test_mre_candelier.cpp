@@ -22,27 +22,13 @@ struct CandelierRun {
 };
 
 particles::MreModel candelier_model(history::Method method) {
-  particles::MreModel m;
-  m.fluid.density = 1000.0;
-  m.fluid.kinematic_viscosity = 2e-4;
-  m.forces.gravity = Vec3::Zero();
-  m.forces.drag = particles::DragLaw::stokes;
-  m.history.method = method;
-  m.history.order = 2;
-  m.history.window = 0.1;
-  m.history.kernel = history::kernel_table("I1", 10);
-  return m;
+  return testing_support::candelier_model(method, history::kernel_table("I1", 10));
 }
 
 CandelierRun run_candelier(history::Method method, double dt, double end = 100.0) {
-  flows::SolidBodyRotationParameters rotation;
-  rotation.angular_velocity = Vec3(0, 0, 1);
-  const flows::SolidBodyRotation flow(rotation);
-  particles::Release release;
-  release.positions = {Vec3(1, 0, 0)};
-  release.radius = 0.0134164;
-  release.density = 1500.0;
-  const auto samples = run_single(flow, candelier_model(method), release, dt, end);
+  const flows::SolidBodyRotation flow(testing_support::candelier_rotation());
+  const auto samples =
+      run_single(flow, candelier_model(method), testing_support::candelier_release(), dt, end);
   const Vec3 x = samples.back().position;
   const reference::CandelierSolution exact(reference::CandelierParameters{},
                                            method == history::Method::none
