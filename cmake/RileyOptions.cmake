@@ -3,6 +3,10 @@ add_library(riley_options INTERFACE)
 target_compile_options(riley_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+# No code reads errno after a math call or enables floating-point traps. Without these flags every
+# std::sqrt carries a branch to the errno-setting library call and std::floor is not vectorized,
+# so loops with one of them stay scalar. Computed values are unchanged (no reassociation).
+target_compile_options(riley_options INTERFACE -fno-math-errno -fno-trapping-math)
 target_include_directories(riley_options INTERFACE
   ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace riley::particles {
 
@@ -46,12 +47,6 @@ flows::FlowNeeds needs_of(const ForceModel& forces) {
 Vec3 block_vorticity(const FlowBlock& b, std::size_t i) {
   return Vec3(b.grad[7][i] - b.grad[5][i], b.grad[2][i] - b.grad[6][i],
               b.grad[3][i] - b.grad[1][i]);
-}
-
-void wrap_periodic(double* coordinate, std::size_t count, double origin, double period) {
-  for (std::size_t i = 0; i < count; ++i) {
-    coordinate[i] -= period * std::floor((coordinate[i] - origin) / period);
-  }
 }
 
 double sphere_inertia(double radius, double density) {
@@ -211,17 +206,26 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
   double* vzo = s.vz_old.data() + g;
   const std::uint8_t* status = s.status.data() + g;
   constexpr std::uint8_t kLastMoving = static_cast<std::uint8_t>(ParticleStatus::outside);
+  // Periodic directions wrap into [origin, origin + period); a zero inverse period leaves a
+  // direction alone (floor(0) = 0).
+  const flows::Periodicity periodic = flow_.periodicity();
+  auto inverse = [](double period) { return period > 0 ? 1.0 / period : 0.0; };
+  const double px = periodic.period.x(), py = periodic.period.y(), pz = periodic.period.z();
+  const double ipx = inverse(px), ipy = inverse(py), ipz = inverse(pz);
+  const double ox = periodic.origin.x(), oy = periodic.origin.y(), oz = periodic.origin.z();
 #pragma omp simd
   for (std::size_t i = 0; i < count; ++i) {
     const bool moves = status[i] <= kLastMoving;  // retired particles keep their state
-    x[i] = moves ? x[i] + dt * (now * vx[i] - before * vxo[i]) : x[i];
-    y[i] = moves ? y[i] + dt * (now * vy[i] - before * vyo[i]) : y[i];
-    z[i] = moves ? z[i] + dt * (now * vz[i] - before * vzo[i]) : z[i];
+    double nx = x[i] + dt * (now * vx[i] - before * vxo[i]);
+    double ny = y[i] + dt * (now * vy[i] - before * vyo[i]);
+    double nz = z[i] + dt * (now * vz[i] - before * vzo[i]);
+    nx -= px * std::floor((nx - ox) * ipx);
+    ny -= py * std::floor((ny - oy) * ipy);
+    nz -= pz * std::floor((nz - oz) * ipz);
+    x[i] = moves ? nx : x[i];
+    y[i] = moves ? ny : y[i];
+    z[i] = moves ? nz : z[i];
   }
-  const flows::Periodicity periodic = flow_.periodicity();
-  if (periodic.period.x() > 0) wrap_periodic(x, count, periodic.origin.x(), periodic.period.x());
-  if (periodic.period.y() > 0) wrap_periodic(y, count, periodic.origin.y(), periodic.period.y());
-  if (periodic.period.z() > 0) wrap_periodic(z, count, periodic.origin.z(), periodic.period.z());
 
   // 2. The flow at the new positions.
   sample_flow(g, count, t_new, w);
@@ -253,40 +257,55 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
   double* iy = s.iy.data() + g;
   double* iz = s.iz.data() + g;
   const FlowBlock& b = w.flow;
-  const bool laplacian = forces.faxen;
+  const double rho_f = fluid.density;
+  // One instance of the loop with the Faxén Laplacian and one without: no branch in the loop,
+  // which the compiler then vectorizes.
+  auto velocity_loop = [&](auto with_laplacian) {
+    constexpr bool laplacian = decltype(with_laplacian)::value;
 #pragma omp simd
-  for (std::size_t i = 0; i < count; ++i) {
-    const double a = radius[i];
-    const double volume = 4.0 / 3.0 * std::numbers::pi * a * a * a;
-    const double mass = (density[i] + added_mass * fluid.density) * volume;
-    const double cb = history_on * 6.0 * a * a * sqrt_pi_rho_mu;  // C_B
-    const double fa = faxen * a * a;
-    const double inv = 1.0 / (mass + cb * w0);
-    const double utx = b.u[0][i] + (laplacian ? fa * b.lap[0][i] : 0.0);
-    const double uty = b.u[1][i] + (laplacian ? fa * b.lap[1][i] : 0.0);
-    const double utz = b.u[2][i] + (laplacian ? fa * b.lap[2][i] : 0.0);
-    const double nvx = (mass * vx[i] + cb * (w0 * utx + w.known[0][i] - ix[i]) +
-                        dt * (now * fx[i] - before * fxo[i])) *
-                       inv;
-    const double nvy = (mass * vy[i] + cb * (w0 * uty + w.known[1][i] - iy[i]) +
-                        dt * (now * fy[i] - before * fyo[i])) *
-                       inv;
-    const double nvz = (mass * vz[i] + cb * (w0 * utz + w.known[2][i] - iz[i]) +
-                        dt * (now * fz[i] - before * fzo[i])) *
-                       inv;
-    const bool moves = status[i] <= kLastMoving;
-    w.slip[0][i] = moves ? utx - nvx : 0.0;
-    w.slip[1][i] = moves ? uty - nvy : 0.0;
-    w.slip[2][i] = moves ? utz - nvz : 0.0;
-    ix[i] = moves ? w0 * w.slip[0][i] + w.known[0][i] : ix[i];
-    iy[i] = moves ? w0 * w.slip[1][i] + w.known[1][i] : iy[i];
-    iz[i] = moves ? w0 * w.slip[2][i] + w.known[2][i] : iz[i];
-    vxo[i] = moves ? vx[i] : vxo[i];
-    vyo[i] = moves ? vy[i] : vyo[i];
-    vzo[i] = moves ? vz[i] : vzo[i];
-    vx[i] = moves ? nvx : vx[i];
-    vy[i] = moves ? nvy : vy[i];
-    vz[i] = moves ? nvz : vz[i];
+    for (std::size_t i = 0; i < count; ++i) {
+      const double a = radius[i];
+      const double volume = 4.0 / 3.0 * std::numbers::pi * a * a * a;
+      const double mass = (density[i] + added_mass * rho_f) * volume;
+      const double cb = history_on * 6.0 * a * a * sqrt_pi_rho_mu;  // C_B
+      const double fa = faxen * a * a;
+      const double inv = 1.0 / (mass + cb * w0);
+      double utx = b.u[0][i];
+      double uty = b.u[1][i];
+      double utz = b.u[2][i];
+      if constexpr (laplacian) {
+        utx += fa * b.lap[0][i];
+        uty += fa * b.lap[1][i];
+        utz += fa * b.lap[2][i];
+      }
+      const double nvx = (mass * vx[i] + cb * (w0 * utx + w.known[0][i] - ix[i]) +
+                          dt * (now * fx[i] - before * fxo[i])) *
+                         inv;
+      const double nvy = (mass * vy[i] + cb * (w0 * uty + w.known[1][i] - iy[i]) +
+                          dt * (now * fy[i] - before * fyo[i])) *
+                         inv;
+      const double nvz = (mass * vz[i] + cb * (w0 * utz + w.known[2][i] - iz[i]) +
+                          dt * (now * fz[i] - before * fzo[i])) *
+                         inv;
+      const bool moves = status[i] <= kLastMoving;
+      w.slip[0][i] = moves ? utx - nvx : 0.0;
+      w.slip[1][i] = moves ? uty - nvy : 0.0;
+      w.slip[2][i] = moves ? utz - nvz : 0.0;
+      ix[i] = moves ? w0 * w.slip[0][i] + w.known[0][i] : ix[i];
+      iy[i] = moves ? w0 * w.slip[1][i] + w.known[1][i] : iy[i];
+      iz[i] = moves ? w0 * w.slip[2][i] + w.known[2][i] : iz[i];
+      vxo[i] = moves ? vx[i] : vxo[i];
+      vyo[i] = moves ? vy[i] : vyo[i];
+      vzo[i] = moves ? vz[i] : vzo[i];
+      vx[i] = moves ? nvx : vx[i];
+      vy[i] = moves ? nvy : vy[i];
+      vz[i] = moves ? nvz : vz[i];
+    }
+  };
+  if (forces.faxen) {
+    velocity_loop(std::true_type{});
+  } else {
+    velocity_loop(std::false_type{});
   }
   if (c.history) c.history->store(first, count, w.slip[0], w.slip[1], w.slip[2]);
 }
@@ -367,11 +386,11 @@ void MreIntegrator::compute_forces(std::size_t g, std::size_t count, const Scrat
   const double buoyancy = forces.buoyancy ? 1.0 : 0.0;
   const double undisturbed = forces.undisturbed_flow ? 1.0 : 0.0;
   const double added_mass = forces.added_mass ? added_mass_coefficient : 0.0;
-  const bool laplacian = forces.faxen;
   const Vec3 gravity = forces.gravity;
   // One instance of the loop per kind of drag correction f(Re_d): Stokes (f = 1) gets its own,
   // which the compiler vectorizes; the correlations are called per particle.
-  auto force_loop = [&](auto drag_correction_of) {
+  auto force_loop = [&](auto drag_correction_of, auto with_laplacian) {
+    constexpr bool laplacian = decltype(with_laplacian)::value;
 #pragma omp simd
     for (std::size_t i = 0; i < count; ++i) {
       const double a = radius[i];
@@ -382,7 +401,7 @@ void MreIntegrator::compute_forces(std::size_t g, std::size_t count, const Scrat
       double acceleration[3] = {b.du_dt[0][i], b.du_dt[1][i], b.du_dt[2][i]};
       double added[3] = {acceleration[0], acceleration[1], acceleration[2]};
       double slip[3] = {b.u[0][i] - vx[i], b.u[1][i] - vy[i], b.u[2][i] - vz[i]};
-      if (laplacian) {
+      if constexpr (laplacian) {
         for (int d = 0; d < 3; ++d) {
           added[d] += faxen_added_mass_factor * a * a * b.dlap_dt[d][i];
           slip[d] += faxen_drag_factor * a * a * b.lap[d][i];
@@ -404,10 +423,20 @@ void MreIntegrator::compute_forces(std::size_t g, std::size_t count, const Scrat
       fz[i] = force[2];
     }
   };
+  auto stokes = [](double) { return 1.0; };
+  auto correlation = [&](double re_d) {
+    return drag_correction(forces.drag, re_d, forces.sphericity);
+  };
   if (forces.drag == DragLaw::stokes) {
-    force_loop([](double) { return 1.0; });
+    if (forces.faxen) {
+      force_loop(stokes, std::true_type{});
+    } else {
+      force_loop(stokes, std::false_type{});
+    }
+  } else if (forces.faxen) {
+    force_loop(correlation, std::true_type{});
   } else {
-    force_loop([&](double re_d) { return drag_correction(forces.drag, re_d, forces.sphericity); });
+    force_loop(correlation, std::false_type{});
   }
   if (forces.shear_lift != ShearLiftLaw::none || forces.spin_lift != SpinLiftLaw::none) {
     for (std::size_t i = 0; i < count; ++i) {
