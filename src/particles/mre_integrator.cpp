@@ -206,6 +206,10 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
   double* vzo = s.vz_old.data() + g;
   const std::uint8_t* status = s.status.data() + g;
   constexpr std::uint8_t kLastMoving = static_cast<std::uint8_t>(ParticleStatus::outside);
+  // Blocks without retired particles (the usual case) take loops without the per-particle
+  // blend that keeps a retired particle's state.
+  const bool all_moving =
+      std::all_of(status, status + count, [](std::uint8_t st) { return st <= kLastMoving; });
   // Periodic directions wrap into [origin, origin + period); a zero inverse period leaves a
   // direction alone (floor(0) = 0).
   const flows::Periodicity periodic = flow_.periodicity();
@@ -213,18 +217,26 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
   const double px = periodic.period.x(), py = periodic.period.y(), pz = periodic.period.z();
   const double ipx = inverse(px), ipy = inverse(py), ipz = inverse(pz);
   const double ox = periodic.origin.x(), oy = periodic.origin.y(), oz = periodic.origin.z();
+  auto position_loop = [&](auto every_block_particle_moves) {
+    constexpr bool all = decltype(every_block_particle_moves)::value;
 #pragma omp simd
-  for (std::size_t i = 0; i < count; ++i) {
-    const bool moves = status[i] <= kLastMoving;  // retired particles keep their state
-    double nx = x[i] + dt * (now * vx[i] - before * vxo[i]);
-    double ny = y[i] + dt * (now * vy[i] - before * vyo[i]);
-    double nz = z[i] + dt * (now * vz[i] - before * vzo[i]);
-    nx -= px * std::floor((nx - ox) * ipx);
-    ny -= py * std::floor((ny - oy) * ipy);
-    nz -= pz * std::floor((nz - oz) * ipz);
-    x[i] = moves ? nx : x[i];
-    y[i] = moves ? ny : y[i];
-    z[i] = moves ? nz : z[i];
+    for (std::size_t i = 0; i < count; ++i) {
+      const bool moves = all || status[i] <= kLastMoving;  // retired particles keep their state
+      double nx = x[i] + dt * (now * vx[i] - before * vxo[i]);
+      double ny = y[i] + dt * (now * vy[i] - before * vyo[i]);
+      double nz = z[i] + dt * (now * vz[i] - before * vzo[i]);
+      nx -= px * std::floor((nx - ox) * ipx);
+      ny -= py * std::floor((ny - oy) * ipy);
+      nz -= pz * std::floor((nz - oz) * ipz);
+      x[i] = moves ? nx : x[i];
+      y[i] = moves ? ny : y[i];
+      z[i] = moves ? nz : z[i];
+    }
+  };
+  if (all_moving) {
+    position_loop(std::true_type{});
+  } else {
+    position_loop(std::false_type{});
   }
 
   // 2. The flow at the new positions.
@@ -260,8 +272,9 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
   const double rho_f = fluid.density;
   // One instance of the loop with the Faxén Laplacian and one without: no branch in the loop,
   // which the compiler then vectorizes.
-  auto velocity_loop = [&](auto with_laplacian) {
+  auto velocity_loop = [&](auto with_laplacian, auto every_block_particle_moves) {
     constexpr bool laplacian = decltype(with_laplacian)::value;
+    constexpr bool all = decltype(every_block_particle_moves)::value;
 #pragma omp simd
     for (std::size_t i = 0; i < count; ++i) {
       const double a = radius[i];
@@ -287,7 +300,7 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
       const double nvz = (mass * vz[i] + cb * (w0 * utz + w.known[2][i] - iz[i]) +
                           dt * (now * fz[i] - before * fzo[i])) *
                          inv;
-      const bool moves = status[i] <= kLastMoving;
+      const bool moves = all || status[i] <= kLastMoving;
       w.slip[0][i] = moves ? utx - nvx : 0.0;
       w.slip[1][i] = moves ? uty - nvy : 0.0;
       w.slip[2][i] = moves ? utz - nvz : 0.0;
@@ -303,9 +316,15 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
     }
   };
   if (forces.faxen) {
-    velocity_loop(std::true_type{});
+    if (all_moving) {
+      velocity_loop(std::true_type{}, std::true_type{});
+    } else {
+      velocity_loop(std::true_type{}, std::false_type{});
+    }
+  } else if (all_moving) {
+    velocity_loop(std::false_type{}, std::true_type{});
   } else {
-    velocity_loop(std::false_type{});
+    velocity_loop(std::false_type{}, std::false_type{});
   }
   if (c.history) c.history->store(first, count, w.slip[0], w.slip[1], w.slip[2]);
 }
