@@ -12,6 +12,8 @@ packages=(
   libgtest-dev libgmock-dev                     # tests
   libbenchmark-dev                              # benchmarks
   libpetsc-real-dev                             # sparse linear solvers (fluid)
+  libopenblas0-openmp                           # optimized BLAS for PETSc/MUMPS (the reference
+                                                # BLAS makes each LU factorization ~4x slower)
   gmsh                                          # meshes for the examples
   libhdf5-dev                                   # impacts, fluxes, checkpoints
   python3 python3-matplotlib python3-numpy      # plots of the examples and benchmarks
