@@ -40,6 +40,16 @@ std::size_t wall_of_key(std::uint64_t key) {
   return static_cast<std::size_t>(key >> 34) - 1;
 }
 
+// Adds a force and a torque to a particle's 6 entries fx fy fz tx ty tz of a force buffer.
+void add_force_torque(double* f, const Vec3& force, const Vec3& torque) {
+  f[0] += force.x();
+  f[1] += force.y();
+  f[2] += force.z();
+  f[3] += torque.x();
+  f[4] += torque.y();
+  f[5] += torque.z();
+}
+
 }  // namespace
 
 // An event found by a thread during the loops, handled serially at the end of the step.
@@ -132,8 +142,8 @@ int ContactModel::find_wall_contacts(std::size_t w, const Vec3& x, double a, Wal
   int found = 0;
   switch (wall.kind) {
     case WallKind::plane: {
-      const Vec3 p = place.to_world(wall.point);
-      const Vec3 n = place.direction_to_world(wall.direction);
+      const Vec3& p = frames_[w].point;
+      const Vec3& n = frames_[w].direction;
       const double d = (x - p).dot(n);
       if (d < a && d > -a) {
         out[found++] = {wall_key(w, SurfaceFeature::face, 0),
@@ -148,8 +158,8 @@ int ContactModel::find_wall_contacts(std::size_t w, const Vec3& x, double a, Wal
       break;
     }
     case WallKind::cylinder: {
-      const Vec3 p = place.to_world(wall.point);
-      const Vec3 e = place.direction_to_world(wall.direction);
+      const Vec3& p = frames_[w].point;
+      const Vec3& e = frames_[w].direction;
       const double s = (x - p).dot(e);
       if (s < wall.axial_min || s > wall.axial_max) break;
       const Vec3 radial = x - p - s * e;
@@ -233,19 +243,51 @@ int ContactModel::find_wall_contacts(std::size_t w, const Vec3& x, double a, Wal
   return found;
 }
 
+void ContactModel::place_walls(double t) {
+  placements_.clear();
+  frames_.clear();
+  for (const Wall& w : walls_) {
+    placements_.emplace_back(w.motion, t);
+    frames_.push_back(wall_frame(w, placements_.back()));
+  }
+}
+
+// The Verlet list and the wall list, rebuilt together: when some particle moved more than
+// skin/2, or some wall may have moved more than skin/2 (wall_neighbour_list.hpp).
+void ContactModel::update_lists(const particles::ParticleStore& s, std::size_t count, double t) {
+  const bool wall_list = settings_.wall_search == WallSearch::neighbour_list && !walls_.empty();
+  const bool walls_moved = wall_list && wall_list_.walls_moved(walls_, t);
+  bool rebuild = walls_moved;
+  if (settings_.particle_contacts) {
+    rebuild = list_.needs_rebuild(s, count) || rebuild;
+    if (rebuild) list_.build(s, count, skin_);
+  } else if (wall_list) {
+    rebuild = wall_list_moves_.moved_farther_than(s, count, 0.5 * skin_) || rebuild;
+    if (rebuild) wall_list_moves_.reset(s, count);
+  }
+  if (!wall_list || !rebuild) return;
+  wall_list_.build(s, count, walls_, placements_, frames_, skin_, t);
+  // A particle out of every wall's reach touches none: forget its wall contacts.
+#pragma omp for schedule(static)
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!wall_list_.has_walls(i)) std::fill_n(wall_keys_.data() + kWallSlots * i, kWallSlots, 0);
+  }
+}
+
 void ContactModel::prepare_step(const particles::ParticleStore& s, std::size_t count, double t) {
   dt_ = computes_ == 0 ? 0.0 : t - previous_time_;
   previous_time_ = t;
   ++computes_;
-  placements_.clear();
-  for (const Wall& w : walls_) placements_.emplace_back(w.motion, t);
+  place_walls(t);
   double a_max = 0;
   for (std::size_t i = 0; i < s.size(); ++i) a_max = std::max(a_max, s.radius[i]);
   skin_ = settings_.skin > 0 ? settings_.skin : 0.2 * a_max;
+  // The candidate grid of a triangulated wall must reach a_max + skin for the wall list.
+  const double reach = a_max + skin_;
   for (Wall& w : walls_) {
     if (w.kind == WallKind::triangles &&
-        (!w.surface->has_grid() || w.surface->grid_reach() < a_max)) {
-      w.surface->build_grid(1.05 * a_max);
+        (!w.surface->has_grid() || w.surface->grid_reach() < reach)) {
+      w.surface->build_grid(1.05 * reach);
     }
   }
   if (count != count_) {
@@ -319,22 +361,11 @@ void ContactModel::particle_pairs(particles::ParticleStore& s, ThreadScratch& w,
       torque_i += (ai * n).cross(r.tangential_force) + r.rolling_torque;
       double* fj = w.force.data() + 6 * j;
       const Vec3 torque_j = (aj * n).cross(r.tangential_force) - r.rolling_torque;
-      fj[0] -= r.force.x();
-      fj[1] -= r.force.y();
-      fj[2] -= r.force.z();
-      fj[3] += torque_j.x();
-      fj[4] += torque_j.y();
-      fj[5] += torque_j.z();
+      add_force_torque(fj, -r.force, torque_j);
       w.energy += contact_energy(c, kin.overlap, kin.effective_radius, pair.history);
       ++w.contacts;
     }
-    double* fi = w.force.data() + 6 * i;
-    fi[0] += force_i.x();
-    fi[1] += force_i.y();
-    fi[2] += force_i.z();
-    fi[3] += torque_i.x();
-    fi[4] += torque_i.y();
-    fi[5] += torque_i.z();
+    add_force_torque(w.force.data() + 6 * i, force_i, torque_i);
   }
 }
 
@@ -342,101 +373,117 @@ void ContactModel::particle_walls(particles::ParticleStore& s, ThreadScratch& w,
                                   double t) {
   (void)t;
   if (walls_.empty()) return;
+  constexpr int kFound = 16;
+  if (settings_.wall_search == WallSearch::every_wall) {
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < count_; ++i) {
+      const Vec3 xi(s.x[i], s.y[i], s.z[i]);
+      WallContact found[kFound];
+      int n = 0;
+      for (std::size_t wall = 0; wall < walls_.size() && n < kFound; ++wall) {
+        n += find_wall_contacts(wall, xi, s.radius[i], found + n, kFound - n);
+      }
+      wall_contacts_of(s, w, dt, i, found, n);
+    }
+    return;
+  }
+#pragma omp for schedule(static)
+  for (std::size_t r = 0; r < wall_list_.row_count(); ++r) {
+    const std::size_t i = wall_list_.row_particle(r);
+    const Vec3 xi(s.x[i], s.y[i], s.z[i]);
+    WallContact found[kFound];
+    int n = 0;
+    for (const std::int32_t* wall = wall_list_.walls_begin(r);
+         wall != wall_list_.walls_end(r) && n < kFound; ++wall) {
+      n += find_wall_contacts(static_cast<std::size_t>(*wall), xi, s.radius[i], found + n,
+                              kFound - n);
+    }
+    wall_contacts_of(s, w, dt, i, found, n);
+  }
+}
+
+// The forces of the wall contacts `found` of particle i, and their histories.
+void ContactModel::wall_contacts_of(particles::ParticleStore& s, ThreadScratch& w, double dt,
+                                    std::size_t i, const WallContact* found, int n) {
+  std::uint64_t* keys = wall_keys_.data() + kWallSlots * i;
+  ContactHistory* histories = wall_histories_.data() + kWallSlots * i;
+  if (n == 0) {
+    std::fill_n(keys, kWallSlots, 0);
+    return;
+  }
   const bool spin = s.tracks_rotation();
   const int nm = materials_.size();
   const double added = settings_.added_mass_density;
-  constexpr int kFound = 16;
-#pragma omp for schedule(static)
-  for (std::size_t i = 0; i < count_; ++i) {
-    const Vec3 xi(s.x[i], s.y[i], s.z[i]);
-    const double ai = s.radius[i];
-    WallContact found[kFound];
-    int n = 0;
-    for (std::size_t wall = 0; wall < walls_.size() && n < kFound; ++wall) {
-      n += find_wall_contacts(wall, xi, ai, found + n, kFound - n);
+  const double ai = s.radius[i];
+  const Vec3 vi(s.vx[i], s.vy[i], s.vz[i]);
+  const Vec3 wi = spin ? Vec3(s.wx[i], s.wy[i], s.wz[i]) : Vec3::Zero();
+  const double mi = (s.density[i] + added) * sphere_volume(ai);
+  const int mat_i = particle_material(i);
+  std::uint64_t new_keys[kWallSlots] = {};
+  ContactHistory new_histories[kWallSlots];
+  bool old_used[kWallSlots] = {};
+  Vec3 force_i = Vec3::Zero(), torque_i = Vec3::Zero();
+  for (int k = 0; k < n; ++k) {
+    const WallContact& c = found[k];
+    const std::size_t wall = wall_of_key(c.key);
+    // The contact's history: the same feature as before, else a feature of the same wall
+    // that is no longer touched (the sphere slid from one triangle onto the next), else new.
+    int slot = -1;
+    for (int m = 0; m < kWallSlots; ++m) {
+      if (keys[m] == c.key) slot = m;
     }
-    std::uint64_t* keys = wall_keys_.data() + kWallSlots * i;
-    ContactHistory* histories = wall_histories_.data() + kWallSlots * i;
-    if (n == 0) {
-      std::fill_n(keys, kWallSlots, 0);
-      continue;
-    }
-    const Vec3 vi(s.vx[i], s.vy[i], s.vz[i]);
-    const Vec3 wi = spin ? Vec3(s.wx[i], s.wy[i], s.wz[i]) : Vec3::Zero();
-    const double mi = (s.density[i] + added) * sphere_volume(ai);
-    const int mat_i = particle_material(i);
-    std::uint64_t new_keys[kWallSlots] = {};
-    ContactHistory new_histories[kWallSlots];
-    bool old_used[kWallSlots] = {};
-    Vec3 force_i = Vec3::Zero(), torque_i = Vec3::Zero();
-    for (int k = 0; k < n; ++k) {
-      const WallContact& c = found[k];
-      const std::size_t wall = wall_of_key(c.key);
-      // The contact's history: the same feature as before, else a feature of the same wall
-      // that is no longer touched (the sphere slid from one triangle onto the next), else new.
-      int slot = -1;
-      for (int m = 0; m < kWallSlots; ++m) {
-        if (keys[m] == c.key) slot = m;
-      }
-      if (slot < 0) {
-        for (int m = 0; m < kWallSlots && slot < 0; ++m) {
-          if (keys[m] == 0 || old_used[m] || wall_of_key(keys[m]) != wall) continue;
-          bool still_touched = false;
-          for (int q = 0; q < n; ++q) still_touched = still_touched || found[q].key == keys[m];
-          if (!still_touched) slot = m;
-        }
-      }
-      ContactHistory history;
-      if (slot >= 0) {
-        history = histories[slot];
-        old_used[slot] = true;
-      }
-      const Placement& place = placements_[wall];
-      ContactKinematics kin;
-      kin.normal = c.normal;
-      kin.overlap = c.overlap;
-      kin.relative_velocity = vi + (ai * wi).cross(c.normal) - place.velocity_at(c.contact_point);
-      kin.relative_spin = wi - place.angular_velocity();
-      kin.effective_radius = ai;
-      kin.effective_mass = mi;
-      const PairCoefficients& pc =
-          coefficients_[static_cast<std::size_t>(mat_i * nm + walls_[wall].material)];
-      if (slot < 0) {
-        const double un = kin.relative_velocity.dot(c.normal);
-        const double ut = (kin.relative_velocity - un * c.normal).norm();
-        const bool wear = walls_[wall].record_wear && c.triangle >= 0;
-        if (recorder_.is_analytic(i) || wear) {
-          w.events.push_back({i, wall_partner_id(static_cast<int>(wall)), un, ut, c.contact_point,
-                              wear ? static_cast<int>(wall) : -1, c.triangle, c.barycentric});
-        }
-      }
-      const ContactResult r = evaluate_contact(pc, kin, history, slot < 0, dt);
-      force_i += r.force;
-      torque_i += (ai * c.normal).cross(r.tangential_force) + r.rolling_torque;
-      w.wall_forces[wall] -= r.force;
-      w.energy += contact_energy(pc, c.overlap, ai, history);
-      ++w.wall_contacts;
-      if (k < kWallSlots) {
-        new_keys[k] = c.key;
-        new_histories[k] = history;
+    if (slot < 0) {
+      for (int m = 0; m < kWallSlots && slot < 0; ++m) {
+        if (keys[m] == 0 || old_used[m] || wall_of_key(keys[m]) != wall) continue;
+        bool still_touched = false;
+        for (int q = 0; q < n; ++q) still_touched = still_touched || found[q].key == keys[m];
+        if (!still_touched) slot = m;
       }
     }
-    std::copy_n(new_keys, kWallSlots, keys);
-    std::copy_n(new_histories, kWallSlots, histories);
-    double* fi = w.force.data() + 6 * i;
-    fi[0] += force_i.x();
-    fi[1] += force_i.y();
-    fi[2] += force_i.z();
-    fi[3] += torque_i.x();
-    fi[4] += torque_i.y();
-    fi[5] += torque_i.z();
+    ContactHistory history;
+    if (slot >= 0) {
+      history = histories[slot];
+      old_used[slot] = true;
+    }
+    const Placement& place = placements_[wall];
+    ContactKinematics kin;
+    kin.normal = c.normal;
+    kin.overlap = c.overlap;
+    kin.relative_velocity = vi + (ai * wi).cross(c.normal) - place.velocity_at(c.contact_point);
+    kin.relative_spin = wi - place.angular_velocity();
+    kin.effective_radius = ai;
+    kin.effective_mass = mi;
+    const PairCoefficients& pc =
+        coefficients_[static_cast<std::size_t>(mat_i * nm + walls_[wall].material)];
+    if (slot < 0) {
+      const double un = kin.relative_velocity.dot(c.normal);
+      const double ut = (kin.relative_velocity - un * c.normal).norm();
+      const bool wear = walls_[wall].record_wear && c.triangle >= 0;
+      if (recorder_.is_analytic(i) || wear) {
+        w.events.push_back({i, wall_partner_id(static_cast<int>(wall)), un, ut, c.contact_point,
+                            wear ? static_cast<int>(wall) : -1, c.triangle, c.barycentric});
+      }
+    }
+    const ContactResult r = evaluate_contact(pc, kin, history, slot < 0, dt);
+    force_i += r.force;
+    torque_i += (ai * c.normal).cross(r.tangential_force) + r.rolling_torque;
+    w.wall_forces[wall] -= r.force;
+    w.energy += contact_energy(pc, c.overlap, ai, history);
+    ++w.wall_contacts;
+    if (k < kWallSlots) {
+      new_keys[k] = c.key;
+      new_histories[k] = history;
+    }
   }
+  std::copy_n(new_keys, kWallSlots, keys);
+  std::copy_n(new_histories, kWallSlots, histories);
+  add_force_torque(w.force.data() + 6 * i, force_i, torque_i);
 }
 
 void ContactModel::compute(particles::ParticleStore& s, std::size_t count, double t) {
 #pragma omp single
   prepare_step(s, count, t);
-  if (settings_.particle_contacts && list_.needs_rebuild(s, count)) list_.build(s, count, skin_);
+  update_lists(s, count, t);
 
   ThreadScratch& w = *scratch_[static_cast<std::size_t>(omp_get_thread_num())];
   w.force.assign(6 * count, 0.0);
@@ -532,8 +579,7 @@ ContactModel::Overlap ContactModel::largest_overlap(const particles::ParticleSto
   }
   if (!walls_.empty()) {
     ContactModel& self = const_cast<ContactModel&>(*this);  // placements of time t (serial)
-    self.placements_.clear();
-    for (const Wall& w : walls_) self.placements_.emplace_back(w.motion, t);
+    self.place_walls(t);
     double a_max = 0;
     for (std::size_t i = 0; i < count; ++i) a_max = std::max(a_max, s.radius[i]);
     for (Wall& w : self.walls_) {

@@ -8,7 +8,9 @@
 //   1. rebuilds the Verlet list if needed (neighbour_list.hpp),
 //   2. loops over the pairs (OpenMP, static schedule; each thread adds into its own force
 //      buffer, so there is no race and the result does not depend on timing),
-//   3. loops over particles and walls (a particle's walls are handled by one thread),
+//   3. loops over the particles near walls and their walls (the wall neighbour list,
+//      wall_neighbour_list.hpp, rebuilt with the Verlet list; a particle's walls are handled by
+//      one thread),
 //   4. reduces the buffers into store.ext_fx..ext_tz,
 //   5. records impacts of analytic particles (impacts.hpp) and impact wear on triangulated walls
 //      (thesis Eq. A.3: ΔW = ρ_p d_p U_n / A_face, spread to the face's nodes with the
@@ -24,10 +26,17 @@
 #include "dem/impacts.hpp"
 #include "dem/materials.hpp"
 #include "dem/neighbour_list.hpp"
+#include "dem/wall_neighbour_list.hpp"
 #include "dem/walls.hpp"
 #include "particles/mre_integrator.hpp"
 
 namespace riley::dem {
+
+// How a step finds the particle–wall contacts.
+enum class WallSearch {
+  neighbour_list,  // only the walls in each particle's wall neighbour list (the default)
+  every_wall,      // every particle against every wall (the reference for the tests)
+};
 
 struct ContactModelSettings {
   ContactSettings contact;
@@ -38,6 +47,7 @@ struct ContactModelSettings {
   // Density added to ρ_p in the contact's effective mass (ρ_f/2 when the particle engine treats
   // the added mass implicitly: the contact then sees the inertia m_p + m_f/2 of Eq. A.2).
   double added_mass_density = 0;
+  WallSearch wall_search = WallSearch::neighbour_list;
 };
 
 class ContactModel final : public particles::ExternalForces {
@@ -61,6 +71,7 @@ class ContactModel final : public particles::ExternalForces {
   double elastic_energy() const { return elastic_energy_; }  // stored in the springs (J)
   Vec3 wall_force(int wall) const;  // force of the particles on the wall (N)
   const NeighbourList& neighbours() const { return list_; }
+  const WallNeighbourList& wall_neighbours() const { return wall_list_; }
   long compute_count() const { return computes_; }
 
   // ---- records --------------------------------------------------------------------------------
@@ -110,7 +121,11 @@ class ContactModel final : public particles::ExternalForces {
   struct WallContact;
   int find_wall_contacts(std::size_t wall_index, const Vec3& x, double radius, WallContact* out,
                          int capacity) const;
+  void place_walls(double t);
   void prepare_step(const particles::ParticleStore& s, std::size_t count, double t);
+  void update_lists(const particles::ParticleStore& s, std::size_t count, double t);
+  void wall_contacts_of(particles::ParticleStore& s, ThreadScratch& scratch, double dt,
+                        std::size_t i, const WallContact* found, int n);
   void particle_pairs(particles::ParticleStore& s, ThreadScratch& scratch, double dt, double t);
   void particle_walls(particles::ParticleStore& s, ThreadScratch& scratch, double dt, double t);
   void finish_step(double t);
@@ -120,10 +135,13 @@ class ContactModel final : public particles::ExternalForces {
   std::vector<PairCoefficients> coefficients_;  // materials × materials
   std::vector<Wall> walls_;
   std::vector<Placement> placements_;  // of each wall at the current step
+  std::vector<WallFrame> frames_;      // planes' and cylinders' world point and direction
   std::vector<int> particle_material_;
   std::vector<std::vector<double>> wear_;
 
   NeighbourList list_;
+  WallNeighbourList wall_list_;
+  DisplacementTracker wall_list_moves_;  // without particle contacts (no Verlet list)
   double skin_ = 0;
   std::size_t count_ = 0;
   double previous_time_ = 0;

@@ -1,34 +1,13 @@
 #include "dem/neighbour_list.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 
 namespace riley::dem {
 
 bool NeighbourList::needs_rebuild(const particles::ParticleStore& s, std::size_t count) {
-#pragma omp single
-  {
-    thread_max_.assign(static_cast<std::size_t>(omp_get_num_threads()), 0.0);
-    rebuild_ = count != count_ || builds_ == 0;
-  }
-  if (!rebuild_) {
-    double local = 0;
-#pragma omp for schedule(static) nowait
-    for (std::size_t i = 0; i < count; ++i) {
-      const double dx = s.x[i] - built_x_[i], dy = s.y[i] - built_y_[i], dz = s.z[i] - built_z_[i];
-      local = std::max(local, dx * dx + dy * dy + dz * dz);
-    }
-    thread_max_[static_cast<std::size_t>(omp_get_thread_num())] = local;
-#pragma omp barrier
-#pragma omp single
-    {
-      const double worst = *std::max_element(thread_max_.begin(), thread_max_.end());
-      rebuild_ = worst > 0.25 * skin_ * skin_;
-    }
-  }
-  return rebuild_;
+  if (count != count_ || builds_ == 0) return true;
+  return moves_.moved_farther_than(s, count, 0.5 * skin_);
 }
 
 void NeighbourList::build(const particles::ParticleStore& s, std::size_t count, double skin) {
@@ -124,11 +103,9 @@ void NeighbourList::build(const particles::ParticleStore& s, std::size_t count, 
     offsets_.assign(count + 1, 0);
     for (std::size_t i = 0; i < count; ++i) offsets_[i + 1] = offsets_[i] + row_count_[i];
     pairs_.assign(offsets_[count], PairState{});
-    built_x_.assign(s.x.begin(), s.x.begin() + static_cast<std::ptrdiff_t>(count));
-    built_y_.assign(s.y.begin(), s.y.begin() + static_cast<std::ptrdiff_t>(count));
-    built_z_.assign(s.z.begin(), s.z.begin() + static_cast<std::ptrdiff_t>(count));
     ++builds_;
   }
+  moves_.reset(s, count);
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < count; ++i) {
     std::size_t k = offsets_[i];

@@ -19,6 +19,7 @@
 
 #include "core/vec.hpp"
 #include "dem/contact_law.hpp"
+#include "dem/displacement_tracker.hpp"
 #include "particles/particle_store.hpp"
 
 namespace riley::dem {
@@ -49,9 +50,7 @@ class NeighbourList {
   std::size_t count_ = 0;
   double skin_ = 0;
   long builds_ = 0;
-  bool rebuild_ = true;
-  std::vector<double> built_x_, built_y_, built_z_;  // positions at the last build
-  std::vector<double> thread_max_;                   // per-thread max displacement²
+  DisplacementTracker moves_;  // positions at the last build
 
   // Cell list.
   Vec3 origin_ = Vec3::Zero();

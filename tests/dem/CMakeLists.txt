@@ -7,7 +7,7 @@ riley_add_test(test_dem_impacts SOURCES test_normal_impact.cpp test_oblique_impa
   DEPENDS riley_dem riley_flows LABELS verification)
 riley_add_test(test_dem_granular SOURCES test_granular.cpp
   DEPENDS riley_dem LABELS verification)
-riley_add_test(test_dem_search_walls SOURCES test_neighbours_walls.cpp
+riley_add_test(test_dem_search_walls SOURCES test_neighbours_walls.cpp test_wall_list.cpp
   DEPENDS riley_dem LABELS unit)
 riley_add_test(test_dem_records SOURCES test_records.cpp
   DEPENDS riley_dem LABELS unit)
