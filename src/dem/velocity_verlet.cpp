@@ -71,29 +71,65 @@ double VelocityVerlet::kinetic_energy() const {
   return energy;
 }
 
+namespace {
+
+// The arrays of the update loops as unaliased pointers, so that the loops vectorize (the
+// compiler cannot prove that the store's vectors do not overlap).
+struct UpdateArrays {
+  double* __restrict x;
+  double* __restrict y;
+  double* __restrict z;
+  double* __restrict vx;
+  double* __restrict vy;
+  double* __restrict vz;
+  double* __restrict wx;
+  double* __restrict wy;
+  double* __restrict wz;
+  const double* __restrict fx;
+  const double* __restrict fy;
+  const double* __restrict fz;
+  const double* __restrict tx;
+  const double* __restrict ty;
+  const double* __restrict tz;
+  const double* __restrict radius;
+  const double* __restrict density;
+  double* __restrict half[6];  // v_{n+½}, ω_{n+½}
+};
+
+}  // namespace
+
 void VelocityVerlet::run(long steps, const StepObserver& after_step) {
   prepare();
   const std::size_t n = store_.size();
   particles::ParticleStore& s = store_;
   const double half = 0.5 * dt_;
-  const double gx = gravity_.x(), gy = gravity_.y(), gz = gravity_.z();
+  const double gx = half * gravity_.x(), gy = half * gravity_.y(), gz = half * gravity_.z();
+  const double dt = dt_;
   bool stop = false;
   std::exception_ptr failure;
   const long last = step_ + steps;
   half_.resize(6 * n);
-  // Half kick with the forces of time t: v += ½Δt (g + F/m), ω += ½Δt T/I.
-  auto kick = [&](std::size_t i) {
-    const double a = s.radius[i];
-    const double m = s.density[i] * 4.0 / 3.0 * std::numbers::pi * a * a * a;
-    const double hm = half / m;
-    s.vx[i] += half * gx + hm * s.ext_fx[i];
-    s.vy[i] += half * gy + hm * s.ext_fy[i];
-    s.vz[i] += half * gz + hm * s.ext_fz[i];
-    const double hi = half / (0.4 * m * a * a);
-    s.wx[i] += hi * s.ext_tx[i];
-    s.wy[i] += hi * s.ext_ty[i];
-    s.wz[i] += hi * s.ext_tz[i];
-  };
+  const UpdateArrays u{s.x.data(),
+                       s.y.data(),
+                       s.z.data(),
+                       s.vx.data(),
+                       s.vy.data(),
+                       s.vz.data(),
+                       s.wx.data(),
+                       s.wy.data(),
+                       s.wz.data(),
+                       s.ext_fx.data(),
+                       s.ext_fy.data(),
+                       s.ext_fz.data(),
+                       s.ext_tx.data(),
+                       s.ext_ty.data(),
+                       s.ext_tz.data(),
+                       s.radius.data(),
+                       s.density.data(),
+                       {half_.data(), half_.data() + n, half_.data() + 2 * n, half_.data() + 3 * n,
+                        half_.data() + 4 * n, half_.data() + 5 * n}};
+  // ½Δt/m and ½Δt/I of particle i, I = (2/5) m a².
+  constexpr double kVolume = 4.0 / 3.0 * std::numbers::pi;
   // Small systems run on one thread: the barriers of a step would cost more than the work.
   const bool parallel = n >= 2000;
 #pragma omp parallel if (parallel)
@@ -102,21 +138,33 @@ void VelocityVerlet::run(long steps, const StepObserver& after_step) {
 #pragma omp single
       stop = stop || step_ >= last;
       if (stop) break;
-#pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        kick(i);
-        s.x[i] += dt_ * s.vx[i];
-        s.y[i] += dt_ * s.vy[i];
-        s.z[i] += dt_ * s.vz[i];
-        // The contact forces at t_{n+1} see the predicted velocities v_n + Δt a_n (second-order
+        // Half kick with the forces of time t, v += ½Δt (g + F/m), ω += ½Δt T/I; drift; then the
+        // contact forces at t_{n+1} see the predicted velocities v_n + Δt a_n (second-order
         // damping and tangential increments); the half-step velocities are kept for the kick.
-        half_[6 * i + 0] = s.vx[i];
-        half_[6 * i + 1] = s.vy[i];
-        half_[6 * i + 2] = s.vz[i];
-        half_[6 * i + 3] = s.wx[i];
-        half_[6 * i + 4] = s.wy[i];
-        half_[6 * i + 5] = s.wz[i];
-        kick(i);
+#pragma omp for simd schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        const double a = u.radius[i];
+        const double m = u.density[i] * kVolume * a * a * a;
+        const double hm = half / m, hi = half / (0.4 * m * a * a);
+        const double kx = gx + hm * u.fx[i], ky = gy + hm * u.fy[i], kz = gz + hm * u.fz[i];
+        const double vx = u.vx[i] + kx, vy = u.vy[i] + ky, vz = u.vz[i] + kz;
+        const double wx = u.wx[i] + hi * u.tx[i], wy = u.wy[i] + hi * u.ty[i],
+                     wz = u.wz[i] + hi * u.tz[i];
+        u.x[i] += dt * vx;
+        u.y[i] += dt * vy;
+        u.z[i] += dt * vz;
+        u.half[0][i] = vx;
+        u.half[1][i] = vy;
+        u.half[2][i] = vz;
+        u.half[3][i] = wx;
+        u.half[4][i] = wy;
+        u.half[5][i] = wz;
+        u.vx[i] = vx + kx;
+        u.vy[i] = vy + ky;
+        u.vz[i] = vz + kz;
+        u.wx[i] = wx + hi * u.tx[i];
+        u.wy[i] = wy + hi * u.ty[i];
+        u.wz[i] = wz + hi * u.tz[i];
       }
       const double t_new = start_time_ + static_cast<double>(step_ + 1) * dt_;
       try {
@@ -126,15 +174,18 @@ void VelocityVerlet::run(long steps, const StepObserver& after_step) {
         failure = std::current_exception();
       }
 #pragma omp barrier
-#pragma omp for schedule(static)
+      // The second half kick with the forces of t_{n+1}.
+#pragma omp for simd schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
-        s.vx[i] = half_[6 * i + 0];
-        s.vy[i] = half_[6 * i + 1];
-        s.vz[i] = half_[6 * i + 2];
-        s.wx[i] = half_[6 * i + 3];
-        s.wy[i] = half_[6 * i + 4];
-        s.wz[i] = half_[6 * i + 5];
-        kick(i);
+        const double a = u.radius[i];
+        const double m = u.density[i] * kVolume * a * a * a;
+        const double hm = half / m, hi = half / (0.4 * m * a * a);
+        u.vx[i] = u.half[0][i] + (gx + hm * u.fx[i]);
+        u.vy[i] = u.half[1][i] + (gy + hm * u.fy[i]);
+        u.vz[i] = u.half[2][i] + (gz + hm * u.fz[i]);
+        u.wx[i] = u.half[3][i] + hi * u.tx[i];
+        u.wy[i] = u.half[4][i] + hi * u.ty[i];
+        u.wz[i] = u.half[5][i] + hi * u.tz[i];
       }
 #pragma omp single
       {

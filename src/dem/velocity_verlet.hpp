@@ -60,7 +60,7 @@ class VelocityVerlet {
     double radius, density;
   };
   std::vector<Pending> pending_;
-  std::vector<double> half_;  // v_{n+½}, ω_{n+½} during a step (6 per particle)
+  std::vector<double> half_;  // v_{n+½}, ω_{n+½} during a step (6 arrays of n: vx … ωz)
 };
 
 }  // namespace riley::dem
