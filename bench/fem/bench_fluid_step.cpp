@@ -6,6 +6,8 @@
 // iterations. See docs/benchmarks/fluid.md.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+
 #include "fem/fluid_solver.hpp"
 #include "mesh/box_mesh.hpp"
 
@@ -22,6 +24,9 @@ void BM_CavityStep(benchmark::State& state) {
   fem::FluidSettings settings;
   settings.rheology.viscosity = 0.01;
   settings.picard_tolerance = 1e-4;
+  // RILEY_PETSC_OPTIONS (environment) replaces the default linear solver, to compare
+  // preconditioners on the same steps.
+  if (const char* options = std::getenv("RILEY_PETSC_OPTIONS")) settings.petsc_options = options;
   std::vector<fem::BoundaryCondition> bcs;
   for (const char* name : {"x_min", "x_max", "y_min", "z_min", "z_max"}) {
     bcs.push_back({name, fem::BoundaryType::no_slip, fem::constant_vector(0, 0, 0)});
