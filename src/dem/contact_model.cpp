@@ -64,8 +64,27 @@ struct ContactEvent {
   std::array<double, 3> barycentric{};
 };
 
+// A thread's share of a step: the particles [begin, end), whose forces and torques it adds
+// directly into the output arrays, and its spill buffer for the partners j ≥ end of its pairs
+// (6 per particle of [end, spill_end): fx fy fz tx ty tz), added to the owners' sums after the
+// loops. Partners j > i lie within a few lattice layers, so the spill is small and nothing is
+// zeroed or reduced per particle and thread.
 struct ContactModel::ThreadScratch {
-  std::vector<double> force;  // 6 per particle: fx fy fz tx ty tz
+  std::size_t begin = 0, end = 0, spill_end = 0;
+  double* out[6] = {};  // fx fy fz tx ty tz of particles [0, count)
+  std::vector<double> spill;
+  void add(std::size_t j, const Vec3& force, const Vec3& torque) {
+    if (j < end) {
+      out[0][j] += force.x();
+      out[1][j] += force.y();
+      out[2][j] += force.z();
+      out[3][j] += torque.x();
+      out[4][j] += torque.y();
+      out[5][j] += torque.z();
+    } else {
+      add_force_torque(spill.data() + 6 * (j - end), force, torque);
+    }
+  }
   std::vector<ContactEvent> events;
   std::vector<Vec3> wall_forces;
   double energy = 0;
@@ -296,6 +315,7 @@ void ContactModel::prepare_step(const particles::ParticleStore& s, std::size_t c
     wall_histories_.resize(kWallSlots * count, ContactHistory{});
     count_ = count;
   }
+  if (s.ext_tx.empty()) torque_sink_.resize(3 * count);
   const auto threads = static_cast<std::size_t>(omp_get_num_threads());
   while (scratch_.size() < threads) scratch_.push_back(std::make_unique<ThreadScratch>());
   recorder_.begin_step();
@@ -307,8 +327,7 @@ void ContactModel::particle_pairs(particles::ParticleStore& s, ThreadScratch& w,
   const bool spin = s.tracks_rotation();
   const int nm = materials_.size();
   const double added = settings_.added_mass_density;
-#pragma omp for schedule(static)
-  for (std::size_t i = 0; i < count_; ++i) {
+  for (std::size_t i = w.begin; i < w.end; ++i) {
     const std::size_t begin = list_.row_begin(i), end = list_.row_end(i);
     if (begin == end) continue;
     const Vec3 xi(s.x[i], s.y[i], s.z[i]);
@@ -326,8 +345,10 @@ void ContactModel::particle_pairs(particles::ParticleStore& s, ThreadScratch& w,
       const double reach = ai + aj;
       const double d2 = gap.squaredNorm();
       if (d2 >= reach * reach) {
-        pair.touching = 0;
-        pair.history = ContactHistory{};
+        if (pair.touching) {  // (the history of a pair not touching is zero)
+          pair.touching = 0;
+          pair.history = ContactHistory{};
+        }
         continue;
       }
       const double d = std::sqrt(d2);
@@ -359,13 +380,11 @@ void ContactModel::particle_pairs(particles::ParticleStore& s, ThreadScratch& w,
       pair.touching = 1;
       force_i += r.force;
       torque_i += (ai * n).cross(r.tangential_force) + r.rolling_torque;
-      double* fj = w.force.data() + 6 * j;
-      const Vec3 torque_j = (aj * n).cross(r.tangential_force) - r.rolling_torque;
-      add_force_torque(fj, -r.force, torque_j);
+      w.add(j, -r.force, (aj * n).cross(r.tangential_force) - r.rolling_torque);
       w.energy += contact_energy(c, kin.overlap, kin.effective_radius, pair.history);
       ++w.contacts;
     }
-    add_force_torque(w.force.data() + 6 * i, force_i, torque_i);
+    w.add(i, force_i, torque_i);
   }
 }
 
@@ -375,8 +394,7 @@ void ContactModel::particle_walls(particles::ParticleStore& s, ThreadScratch& w,
   if (walls_.empty()) return;
   constexpr int kFound = 16;
   if (settings_.wall_search == WallSearch::every_wall) {
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < count_; ++i) {
+    for (std::size_t i = w.begin; i < w.end; ++i) {
       const Vec3 xi(s.x[i], s.y[i], s.z[i]);
       WallContact found[kFound];
       int n = 0;
@@ -387,8 +405,8 @@ void ContactModel::particle_walls(particles::ParticleStore& s, ThreadScratch& w,
     }
     return;
   }
-#pragma omp for schedule(static)
-  for (std::size_t r = 0; r < wall_list_.row_count(); ++r) {
+  const std::size_t last_row = wall_list_.first_row_from(w.end);
+  for (std::size_t r = wall_list_.first_row_from(w.begin); r < last_row; ++r) {
     const std::size_t i = wall_list_.row_particle(r);
     const Vec3 xi(s.x[i], s.y[i], s.z[i]);
     WallContact found[kFound];
@@ -477,7 +495,7 @@ void ContactModel::wall_contacts_of(particles::ParticleStore& s, ThreadScratch& 
   }
   std::copy_n(new_keys, kWallSlots, keys);
   std::copy_n(new_histories, kWallSlots, histories);
-  add_force_torque(w.force.data() + 6 * i, force_i, torque_i);
+  w.add(i, force_i, torque_i);
 }
 
 void ContactModel::compute(particles::ParticleStore& s, std::size_t count, double t) {
@@ -485,8 +503,33 @@ void ContactModel::compute(particles::ParticleStore& s, std::size_t count, doubl
   prepare_step(s, count, t);
   update_lists(s, count, t);
 
-  ThreadScratch& w = *scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-  w.force.assign(6 * count, 0.0);
+  const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+  const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+  ThreadScratch& w = *scratch_[thread];
+  w.begin = count * thread / threads;
+  w.end = count * (thread + 1) / threads;
+  w.spill_end = w.end;
+  if (settings_.particle_contacts) {
+    for (std::size_t i = w.begin; i < w.end; ++i) {
+      if (list_.row_end(i) > list_.row_begin(i)) {  // rows sorted by partner: the last is largest
+        const auto last = static_cast<std::size_t>(list_.pair(list_.row_end(i) - 1).partner);
+        w.spill_end = std::max(w.spill_end, last + 1);
+      }
+    }
+  }
+  w.spill.assign(6 * (w.spill_end - w.end), 0.0);
+  w.out[0] = s.ext_fx.data();
+  w.out[1] = s.ext_fy.data();
+  w.out[2] = s.ext_fz.data();
+  const bool torques = !s.ext_tx.empty();
+  for (int k = 0; k < 3; ++k) {  // without torques in the store: into the model's sink
+    w.out[3 + k] = torques ? (k == 0   ? s.ext_tx
+                              : k == 1 ? s.ext_ty
+                                       : s.ext_tz)
+                                 .data()
+                           : torque_sink_.data() + static_cast<std::size_t>(k) * count;
+  }
+  for (double* out : w.out) std::fill(out + w.begin, out + w.end, 0.0);
   w.events.clear();
   w.wall_forces.assign(walls_.size(), Vec3::Zero());
   w.energy = 0;
@@ -495,22 +538,13 @@ void ContactModel::compute(particles::ParticleStore& s, std::size_t count, doubl
   if (settings_.particle_contacts) particle_pairs(s, w, dt, t);
   particle_walls(s, w, dt, t);
 #pragma omp barrier
-  const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
-  const bool torques = !s.ext_tx.empty();
-#pragma omp for schedule(static)
-  for (std::size_t i = 0; i < count; ++i) {
-    double sum[6] = {0, 0, 0, 0, 0, 0};
-    for (std::size_t th = 0; th < threads; ++th) {
-      const double* f = scratch_[th]->force.data() + 6 * i;
-      for (int k = 0; k < 6; ++k) sum[k] += f[k];
-    }
-    s.ext_fx[i] = sum[0];
-    s.ext_fy[i] = sum[1];
-    s.ext_fz[i] = sum[2];
-    if (torques) {
-      s.ext_tx[i] = sum[3];
-      s.ext_ty[i] = sum[4];
-      s.ext_tz[i] = sum[5];
+  // The other threads' spills into this thread's particles, in thread order (deterministic).
+  for (std::size_t th = 0; th < threads; ++th) {
+    const ThreadScratch& o = *scratch_[th];
+    const std::size_t from = std::max(w.begin, o.end), to = std::min(w.end, o.spill_end);
+    for (std::size_t i = from; i < to; ++i) {
+      const double* f = o.spill.data() + 6 * (i - o.end);
+      for (int k = 0; k < 6; ++k) w.out[k][i] += f[k];
     }
   }
 #pragma omp single

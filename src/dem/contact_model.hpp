@@ -6,12 +6,13 @@
 //
 // Each call of compute(store, count, t):
 //   1. rebuilds the Verlet list if needed (neighbour_list.hpp),
-//   2. loops over the pairs (OpenMP, static schedule; each thread adds into its own force
-//      buffer, so there is no race and the result does not depend on timing),
+//   2. loops over the pairs (OpenMP: thread k of T takes the particles [k n/T, (k+1) n/T) and
+//      adds into their forces directly, into a small spill buffer for partners beyond its share;
+//      no race, and the result does not depend on timing),
 //   3. loops over the particles near walls and their walls (the wall neighbour list,
 //      wall_neighbour_list.hpp, rebuilt with the Verlet list; a particle's walls are handled by
 //      one thread),
-//   4. reduces the buffers into store.ext_fx..ext_tz,
+//   4. adds the spills into store.ext_fx..ext_tz,
 //   5. records impacts of analytic particles (impacts.hpp) and impact wear on triangulated walls
 //      (thesis Eq. A.3: ΔW = ρ_p d_p U_n / A_face, spread to the face's nodes with the
 //      triangle's shape functions).
@@ -148,6 +149,7 @@ class ContactModel final : public particles::ExternalForces {
   double dt_ = 0;
   long computes_ = 0;
   std::vector<std::unique_ptr<ThreadScratch>> scratch_;
+  std::vector<double> torque_sink_;  // torques when the store keeps none (3 × count)
 
   // Wall contact states: up to kWallSlots per particle.
   static constexpr int kWallSlots = 8;

@@ -16,6 +16,7 @@
 // rotating drum keeps its list).
 //
 // Like NeighbourList, the member functions may be called by all threads of a parallel region.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -60,6 +61,11 @@ class WallNeighbourList {
   const std::int32_t* walls_begin(std::size_t r) const { return walls_.data() + row_offset_[r]; }
   const std::int32_t* walls_end(std::size_t r) const { return walls_.data() + row_offset_[r + 1]; }
   std::size_t pair_count() const { return walls_.size(); }
+  // The first row whose particle is ≥ i (row_count() if none).
+  std::size_t first_row_from(std::size_t i) const {
+    return static_cast<std::size_t>(
+        std::lower_bound(row_particle_.begin(), row_particle_.end(), i) - row_particle_.begin());
+  }
   // Whether particle i has a wall in reach (i < the count of the last build).
   bool has_walls(std::size_t i) const { return near_count_[i] > 0; }
 
