@@ -1,5 +1,7 @@
 #include "dem/contact_law.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include <string>
@@ -32,6 +34,13 @@ PairCoefficients pair_coefficients(const ContactSettings& settings, const Materi
       settings.law == ContactLaw::hertz_mindlin ? NormalLaw::hertz : NormalLaw::linear;
   c.normal_damping = damping_for_restitution(normal, pair.restitution);
   c.tangential_damping = settings.tangential_damping ? c.normal_damping : 0.0;
+  if (settings.law == ContactLaw::hertz_mindlin) {
+    c.stiffness_ratio_root = c.effective_modulus > 0
+                                 ? std::sqrt(4 * c.effective_shear_modulus / c.effective_modulus)
+                                 : 0.0;
+  } else {
+    c.stiffness_ratio_root = std::sqrt(settings.tangential_stiffness_ratio);
+  }
   c.friction = pair.friction;
   c.rolling_friction = pair.rolling_friction;
   c.restitution = pair.restitution;

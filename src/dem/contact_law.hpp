@@ -46,9 +46,12 @@ struct PairCoefficients {
   double tangential_stiffness = 0;     // k_t (N/m)          [linear]
   double normal_damping = 0;           // γ_n (−), from the restitution
   double tangential_damping = 0;       // γ_t (−)
-  double friction = 0;                 // μ
-  double rolling_friction = 0;         // μ_r
-  double restitution = 1;              // e (for reports)
+  // √(k_t/k_n), constant for both laws (Hertz–Mindlin: √(4 G*/E*)): the tangential dashpot
+  // γ_t √(m* k_t) = γ_t √(k_t/k_n) √(m* k_n) without a second square root per contact.
+  double stiffness_ratio_root = 0;
+  double friction = 0;          // μ
+  double rolling_friction = 0;  // μ_r
+  double restitution = 1;       // e (for reports)
 };
 
 // Settings of a contact law that are not material properties.
@@ -79,6 +82,9 @@ struct ContactResult {
   Vec3 rolling_torque;    // on body 1 (body 2 gets −rolling_torque) (N m)
   double normal_force;    // F_n ≥ 0 (N)
   bool sliding;           // the Coulomb slider slipped
+  // Elastic energy stored in the contact after the step (J): Hertz (8/15) E* √R* δ^{5/2} =
+  // (2/5) F_el δ, linear ½ k_n δ² = ½ F_el δ, plus the tangential spring ½ k_t |ξ|².
+  double elastic_energy;
 };
 
 // State of one contact carried from step to step.
@@ -106,7 +112,8 @@ inline ContactResult evaluate_contact(const PairCoefficients& c, const ContactKi
     normal_stiffness = c.normal_stiffness;
     tangential_stiffness = c.tangential_stiffness;
   }
-  const double normal_eta = c.normal_damping * std::sqrt(k.effective_mass * normal_stiffness);
+  const double root_mass_stiffness = std::sqrt(k.effective_mass * normal_stiffness);
+  const double normal_eta = c.normal_damping * root_mass_stiffness;
   const double normal_force = std::max(0.0, elastic + normal_eta * approach);
 
   // Tangential: rotate the history into the tangent plane, keeping its length, then add u_t dt.
@@ -122,8 +129,7 @@ inline ContactResult evaluate_contact(const PairCoefficients& c, const ContactKi
     history += 0.5 * dt * (previous + tangential_velocity);
   }
   state.tangential_velocity = tangential_velocity;
-  const double tangential_eta =
-      c.tangential_damping * std::sqrt(k.effective_mass * tangential_stiffness);
+  const double tangential_eta = c.tangential_damping * c.stiffness_ratio_root * root_mass_stiffness;
   Vec3 tangential_force = -tangential_stiffness * history - tangential_eta * tangential_velocity;
   const double limit = c.friction * normal_force;
   const double magnitude2 = tangential_force.squaredNorm();
@@ -147,7 +153,14 @@ inline ContactResult evaluate_contact(const PairCoefficients& c, const ContactKi
       rolling = -(c.rolling_friction * k.effective_radius * normal_force / spin) * k.relative_spin;
     }
   }
-  return {-normal_force * n + tangential_force, tangential_force, rolling, normal_force, sliding};
+  const double energy = (c.law == ContactLaw::hertz_mindlin ? 0.4 : 0.5) * elastic * k.overlap +
+                        0.5 * tangential_stiffness * history.squaredNorm();
+  return {-normal_force * n + tangential_force,
+          tangential_force,
+          rolling,
+          normal_force,
+          sliding,
+          energy};
 }
 
 }  // namespace riley::dem

@@ -18,20 +18,6 @@ double sphere_volume(double a) {
   return 4.0 / 3.0 * std::numbers::pi * a * a * a;
 }
 
-// Elastic energy stored in a contact: Hertz (8/15) E* √R* δ^{5/2}, linear ½ k_n δ², plus the
-// tangential spring ½ k_t |ξ|².
-double contact_energy(const PairCoefficients& c, double overlap, double effective_radius,
-                      const ContactHistory& state) {
-  const Vec3& history = state.displacement;
-  if (c.law == ContactLaw::hertz_mindlin) {
-    const double a = std::sqrt(effective_radius * overlap);
-    return 8.0 / 15.0 * c.effective_modulus * a * overlap * overlap +
-           0.5 * 8.0 * c.effective_shear_modulus * a * history.squaredNorm();
-  }
-  return 0.5 * c.normal_stiffness * overlap * overlap +
-         0.5 * c.tangential_stiffness * history.squaredNorm();
-}
-
 std::uint64_t wall_key(std::size_t wall, SurfaceFeature feature, int id) {
   return (static_cast<std::uint64_t>(wall + 1) << 34) |
          (static_cast<std::uint64_t>(feature) << 32) | static_cast<std::uint32_t>(id);
@@ -381,7 +367,7 @@ void ContactModel::particle_pairs(particles::ParticleStore& s, ThreadScratch& w,
       force_i += r.force;
       torque_i += (ai * n).cross(r.tangential_force) + r.rolling_torque;
       w.add(j, -r.force, (aj * n).cross(r.tangential_force) - r.rolling_torque);
-      w.energy += contact_energy(c, kin.overlap, kin.effective_radius, pair.history);
+      w.energy += r.elastic_energy;
       ++w.contacts;
     }
     w.add(i, force_i, torque_i);
@@ -486,7 +472,7 @@ void ContactModel::wall_contacts_of(particles::ParticleStore& s, ThreadScratch& 
     force_i += r.force;
     torque_i += (ai * c.normal).cross(r.tangential_force) + r.rolling_torque;
     w.wall_forces[wall] -= r.force;
-    w.energy += contact_energy(pc, c.overlap, ai, history);
+    w.energy += r.elastic_energy;
     ++w.wall_contacts;
     if (k < kWallSlots) {
       new_keys[k] = c.key;
