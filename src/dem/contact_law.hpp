@@ -96,8 +96,12 @@ struct ContactHistory {
 // The contact force at the end of a step of length `dt` (s). ξ advances by the trapezoidal rule,
 // ξ += ½ (u_t,previous + u_t) dt (second order; the first step of a new contact, `fresh`, uses
 // u_t dt).
-inline ContactResult evaluate_contact(const PairCoefficients& c, const ContactKinematics& k,
-                                      ContactHistory& state, bool fresh, double dt) {
+// (Always inlined: called per contact per step, and a returned ContactResult read back through
+// memory stalls store forwarding.)
+[[gnu::always_inline]] inline ContactResult evaluate_contact(const PairCoefficients& c,
+                                                             const ContactKinematics& k,
+                                                             ContactHistory& state, bool fresh,
+                                                             double dt) {
   Vec3& history = state.displacement;
   const Vec3& n = k.normal;
   const double approach = k.relative_velocity.dot(n);  // δ̇ > 0 while approaching

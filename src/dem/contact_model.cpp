@@ -26,15 +26,24 @@ std::size_t wall_of_key(std::uint64_t key) {
   return static_cast<std::size_t>(key >> 34) - 1;
 }
 
-// Adds a force and a torque to a particle's 6 entries fx fy fz tx ty tz of a force buffer.
-void add_force_torque(double* f, const Vec3& force, const Vec3& torque) {
-  f[0] += force.x();
-  f[1] += force.y();
-  f[2] += force.z();
-  f[3] += torque.x();
-  f[4] += torque.y();
-  f[5] += torque.z();
-}
+// A particle's force and torque summed over its contacts, as scalars: an Eigen Vec3 accumulator
+// goes through the stack in 2 + 1 pieces and stalls store forwarding once per contact.
+struct ForceTorqueSum {
+  double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
+  void add(double f0, double f1, double f2, double t0, double t1, double t2) {
+    fx += f0;
+    fy += f1;
+    fz += f2;
+    tx += t0;
+    ty += t1;
+    tz += t2;
+  }
+  void add(const Vec3& force, const Vec3& torque) {
+    add(force.x(), force.y(), force.z(), torque.x(), torque.y(), torque.z());
+  }
+  Vec3 force() const { return {fx, fy, fz}; }
+  Vec3 torque() const { return {tx, ty, tz}; }
+};
 
 }  // namespace
 
@@ -59,17 +68,26 @@ struct ContactModel::ThreadScratch {
   std::size_t begin = 0, end = 0, spill_end = 0;
   double* out[6] = {};  // fx fy fz tx ty tz of particles [0, count)
   std::vector<double> spill;
-  void add(std::size_t j, const Vec3& force, const Vec3& torque) {
+  void add(std::size_t j, double fx, double fy, double fz, double tx, double ty, double tz) {
     if (j < end) {
-      out[0][j] += force.x();
-      out[1][j] += force.y();
-      out[2][j] += force.z();
-      out[3][j] += torque.x();
-      out[4][j] += torque.y();
-      out[5][j] += torque.z();
+      out[0][j] += fx;
+      out[1][j] += fy;
+      out[2][j] += fz;
+      out[3][j] += tx;
+      out[4][j] += ty;
+      out[5][j] += tz;
     } else {
-      add_force_torque(spill.data() + 6 * (j - end), force, torque);
+      double* f = spill.data() + 6 * (j - end);
+      f[0] += fx;
+      f[1] += fy;
+      f[2] += fz;
+      f[3] += tx;
+      f[4] += ty;
+      f[5] += tz;
     }
+  }
+  void add(std::size_t j, const Vec3& force, const Vec3& torque) {
+    add(j, force.x(), force.y(), force.z(), torque.x(), torque.y(), torque.z());
   }
   std::vector<ContactEvent> events;
   std::vector<Vec3> wall_forces;
@@ -322,7 +340,7 @@ void ContactModel::particle_pairs(particles::ParticleStore& s, ThreadScratch& w,
     const double ai = s.radius[i];
     const double mi = (s.density[i] + added) * sphere_volume(ai);
     const int mat_i = particle_material(i);
-    Vec3 force_i = Vec3::Zero(), torque_i = Vec3::Zero();
+    ForceTorqueSum sum_i;
     for (std::size_t k = begin; k < end; ++k) {
       PairState& pair = list_.pair(k);
       const auto j = static_cast<std::size_t>(pair.partner);
@@ -364,13 +382,19 @@ void ContactModel::particle_pairs(particles::ParticleStore& s, ThreadScratch& w,
       }
       const ContactResult r = evaluate_contact(c, kin, pair.history, !pair.touching, dt);
       pair.touching = 1;
-      force_i += r.force;
-      torque_i += (ai * n).cross(r.tangential_force) + r.rolling_torque;
-      w.add(j, -r.force, (aj * n).cross(r.tangential_force) - r.rolling_torque);
+      // Torques a n × F_t ± M_r, component by component (see ForceTorqueSum).
+      const Vec3& ft = r.tangential_force;
+      const double cx = n.y() * ft.z() - n.z() * ft.y(), cy = n.z() * ft.x() - n.x() * ft.z(),
+                   cz = n.x() * ft.y() - n.y() * ft.x();
+      const Vec3& mr = r.rolling_torque;
+      sum_i.add(r.force.x(), r.force.y(), r.force.z(), ai * cx + mr.x(), ai * cy + mr.y(),
+                ai * cz + mr.z());
+      w.add(j, -r.force.x(), -r.force.y(), -r.force.z(), aj * cx - mr.x(), aj * cy - mr.y(),
+            aj * cz - mr.z());
       w.energy += r.elastic_energy;
       ++w.contacts;
     }
-    w.add(i, force_i, torque_i);
+    w.add(i, sum_i.force(), sum_i.torque());
   }
 }
 
@@ -426,7 +450,7 @@ void ContactModel::wall_contacts_of(particles::ParticleStore& s, ThreadScratch& 
   std::uint64_t new_keys[kWallSlots] = {};
   ContactHistory new_histories[kWallSlots];
   bool old_used[kWallSlots] = {};
-  Vec3 force_i = Vec3::Zero(), torque_i = Vec3::Zero();
+  ForceTorqueSum sum_i;
   for (int k = 0; k < n; ++k) {
     const WallContact& c = found[k];
     const std::size_t wall = wall_of_key(c.key);
@@ -469,8 +493,7 @@ void ContactModel::wall_contacts_of(particles::ParticleStore& s, ThreadScratch& 
       }
     }
     const ContactResult r = evaluate_contact(pc, kin, history, slot < 0, dt);
-    force_i += r.force;
-    torque_i += (ai * c.normal).cross(r.tangential_force) + r.rolling_torque;
+    sum_i.add(r.force, (ai * c.normal).cross(r.tangential_force) + r.rolling_torque);
     w.wall_forces[wall] -= r.force;
     w.energy += r.elastic_energy;
     ++w.wall_contacts;
@@ -481,7 +504,7 @@ void ContactModel::wall_contacts_of(particles::ParticleStore& s, ThreadScratch& 
   }
   std::copy_n(new_keys, kWallSlots, keys);
   std::copy_n(new_histories, kWallSlots, histories);
-  w.add(i, force_i, torque_i);
+  w.add(i, sum_i.force(), sum_i.torque());
 }
 
 void ContactModel::compute(particles::ParticleStore& s, std::size_t count, double t) {
