@@ -70,32 +70,48 @@ KernelSettings kernel_settings(const FluidSolver::Impl& s, const BossakCoefficie
   return k;
 }
 
+// The nodes a thread owns in the owner-computes partition: it alone adds to their rows.
+struct OwnedNodes {
+  Index first, last;
+  bool contains(Index node) const { return node >= first && node < last; }
+};
+
+// Calls work(e, owned) for every element, in parallel over the owner-computes partition
+// (element_partition.hpp): each thread visits the elements touching its nodes and adds only to
+// the nodes it owns, so no two threads write the same entry and every sum is taken in the same
+// order in every run.
+template <class ElementWork>
+void for_each_owned_element(FluidSolver::Impl& s, ElementWork&& work) {
+  s.refresh_partition();
+  const ElementPartition& partition = s.partition;
+#pragma omp parallel num_threads(partition.threads())
+  {
+    const int t = omp_get_thread_num();
+    const OwnedNodes owned{partition.node_begin(t), partition.node_begin(t + 1)};
+    for (const Index e : partition.elements(t)) work(e, owned);
+  }
+}
+
 template <int Dim>
 void assemble_navier_stokes(FluidSolver::Impl& s, const BossakCoefficients& c, bool steady) {
   constexpr int B = Dim + 1;
   const KernelSettings settings = kernel_settings<Dim>(s, c, steady);
   s.matrix.set_zero();
   std::fill(s.rhs.begin(), s.rhs.end(), 0.0);
-  s.refresh_partition();
-  const ElementPartition& partition = s.partition;
-#pragma omp parallel num_threads(partition.threads())
-  {
-    const int t = omp_get_thread_num();
-    const Index first = partition.node_begin(t), last = partition.node_begin(t + 1);
+  for_each_owned_element(s, [&](Index e, const OwnedNodes& owned) {
+    const auto nodes = s.mesh.element_nodes(e);
+    const ElementGeometry<Dim> geometry = gather_geometry<Dim>(s.mesh, e);
+    const ElementFields<Dim> fields = gather_fields<Dim>(s, e, nodes);
     ElementSystem<Dim> system;
-    for (const Index e : partition.elements(t)) {
-      const auto nodes = s.mesh.element_nodes(e);
-      const ElementGeometry<Dim> geometry = gather_geometry<Dim>(s.mesh, e);
-      const ElementFields<Dim> fields = gather_fields<Dim>(s, e, nodes);
-      navier_stokes_element<Dim>(geometry, fields, settings, system);
-      s.matrix.add_element_rows(nodes, s.positions.of(e), system.matrix.data(), first, last);
-      for (int a = 0; a <= Dim; ++a) {
-        if (nodes[a] < first || nodes[a] >= last) continue;
-        double* target = s.rhs.data() + static_cast<std::size_t>(nodes[a]) * B;
-        for (int i = 0; i < B; ++i) target[i] += system.rhs(a * B + i);
-      }
+    navier_stokes_element<Dim>(geometry, fields, settings, system);
+    s.matrix.add_element_rows(nodes, s.positions.of(e), system.matrix.data(), owned.first,
+                              owned.last);
+    for (int a = 0; a <= Dim; ++a) {
+      if (!owned.contains(nodes[a])) continue;
+      double* target = s.rhs.data() + static_cast<std::size_t>(nodes[a]) * B;
+      for (int i = 0; i < B; ++i) target[i] += system.rhs(a * B + i);
     }
-  }
+  });
 }
 
 template <int Dim>
@@ -124,46 +140,39 @@ void assemble_projection_loads(FluidSolver::Impl& s) {
   constexpr int B = Dim + 1;
   std::fill(s.projection_load.begin(), s.projection_load.end(), 0.0);
   const auto rule = degree2_rule<Dim>();
-  s.refresh_partition();
-  const ElementPartition& partition = s.partition;
-#pragma omp parallel num_threads(partition.threads())
-  {
-    const int t = omp_get_thread_num();
-    const Index first = partition.node_begin(t), last = partition.node_begin(t + 1);
-    for (const Index e : partition.elements(t)) {
-      const auto nodes = s.mesh.element_nodes(e);
-      const ElementGeometry<Dim> g = gather_geometry<Dim>(s.mesh, e);
-      Eigen::Matrix<double, Dim, Dim + 1> u;
-      Eigen::Matrix<double, 1, Dim + 1> p, alpha;
-      for (int a = 0; a <= Dim; ++a) {
-        const std::size_t node = static_cast<std::size_t>(nodes[a]);
-        for (int i = 0; i < Dim; ++i) u(i, a) = s.unknowns[node * B + i];
-        p(a) = s.unknowns[node * B + Dim];
-        alpha(a) = s.fluid_fraction[node];
-      }
-      const Eigen::Matrix<double, Dim, Dim> grad_u = u * g.gradients.transpose();
-      const Eigen::Matrix<double, Dim, 1> grad_p = g.gradients * p.transpose();
-      const Eigen::Matrix<double, Dim, 1> grad_alpha = g.gradients * alpha.transpose();
-      Eigen::Matrix<double, Dim, Dim + 1> mom = Eigen::Matrix<double, Dim, Dim + 1>::Zero();
-      Eigen::Matrix<double, 1, Dim + 1> mass = Eigen::Matrix<double, 1, Dim + 1>::Zero();
-      for (const auto& point : rule) {
-        Eigen::Matrix<double, Dim + 1, 1> N;
-        for (int a = 0; a <= Dim; ++a) N(a) = point.barycentric[a];
-        const double w = point.weight * g.volume;
-        const Eigen::Matrix<double, Dim, 1> a_q = u * N;
-        const Eigen::Matrix<double, Dim, 1> r_mom = grad_u * a_q + grad_p;
-        const double r_mass = alpha.dot(N.transpose()) * grad_u.trace() + a_q.dot(grad_alpha);
-        mom += w * r_mom * N.transpose();
-        mass += w * r_mass * N.transpose();
-      }
-      for (int a = 0; a <= Dim; ++a) {
-        if (nodes[a] < first || nodes[a] >= last) continue;
-        double* load = s.projection_load.data() + static_cast<std::size_t>(nodes[a]) * B;
-        for (int i = 0; i < Dim; ++i) load[i] += mom(i, a);
-        load[Dim] += mass(a);
-      }
+  for_each_owned_element(s, [&](Index e, const OwnedNodes& owned) {
+    const auto nodes = s.mesh.element_nodes(e);
+    const ElementGeometry<Dim> g = gather_geometry<Dim>(s.mesh, e);
+    Eigen::Matrix<double, Dim, Dim + 1> u;
+    Eigen::Matrix<double, 1, Dim + 1> p, alpha;
+    for (int a = 0; a <= Dim; ++a) {
+      const std::size_t node = static_cast<std::size_t>(nodes[a]);
+      for (int i = 0; i < Dim; ++i) u(i, a) = s.unknowns[node * B + i];
+      p(a) = s.unknowns[node * B + Dim];
+      alpha(a) = s.fluid_fraction[node];
     }
-  }
+    const Eigen::Matrix<double, Dim, Dim> grad_u = u * g.gradients.transpose();
+    const Eigen::Matrix<double, Dim, 1> grad_p = g.gradients * p.transpose();
+    const Eigen::Matrix<double, Dim, 1> grad_alpha = g.gradients * alpha.transpose();
+    Eigen::Matrix<double, Dim, Dim + 1> mom = Eigen::Matrix<double, Dim, Dim + 1>::Zero();
+    Eigen::Matrix<double, 1, Dim + 1> mass = Eigen::Matrix<double, 1, Dim + 1>::Zero();
+    for (const auto& point : rule) {
+      Eigen::Matrix<double, Dim + 1, 1> N;
+      for (int a = 0; a <= Dim; ++a) N(a) = point.barycentric[a];
+      const double w = point.weight * g.volume;
+      const Eigen::Matrix<double, Dim, 1> a_q = u * N;
+      const Eigen::Matrix<double, Dim, 1> r_mom = grad_u * a_q + grad_p;
+      const double r_mass = alpha.dot(N.transpose()) * grad_u.trace() + a_q.dot(grad_alpha);
+      mom += w * r_mom * N.transpose();
+      mass += w * r_mass * N.transpose();
+    }
+    for (int a = 0; a <= Dim; ++a) {
+      if (!owned.contains(nodes[a])) continue;
+      double* load = s.projection_load.data() + static_cast<std::size_t>(nodes[a]) * B;
+      for (int i = 0; i < Dim; ++i) load[i] += mom(i, a);
+      load[Dim] += mass(a);
+    }
+  });
 }
 
 // Loads ∫ N^a 2ν∇ˢu_h of the viscous stress (constant per element: |K|/(d+1) per node).
@@ -172,33 +181,26 @@ void assemble_stress_loads(FluidSolver::Impl& s) {
   constexpr int B = Dim + 1;
   constexpr int D2 = Dim * Dim;
   std::fill(s.stress_load.begin(), s.stress_load.end(), 0.0);
-  s.refresh_partition();
-  const ElementPartition& partition = s.partition;
-#pragma omp parallel num_threads(partition.threads())
-  {
-    const int t = omp_get_thread_num();
-    const Index first = partition.node_begin(t), last = partition.node_begin(t + 1);
-    for (const Index e : partition.elements(t)) {
-      const auto nodes = s.mesh.element_nodes(e);
-      const ElementGeometry<Dim> g = gather_geometry<Dim>(s.mesh, e);
-      Eigen::Matrix<double, Dim, Dim + 1> u;
-      for (int a = 0; a <= Dim; ++a) {
-        for (int i = 0; i < Dim; ++i)
-          u(i, a) = s.unknowns[static_cast<std::size_t>(nodes[a]) * B + i];
-      }
-      const Eigen::Matrix<double, Dim, Dim> grad_u = u * g.gradients.transpose();
-      const Eigen::Matrix<double, Dim, Dim> stress =
-          s.element_viscosity[e] * (grad_u + grad_u.transpose());
-      const double share = g.volume / (Dim + 1);
-      for (int a = 0; a <= Dim; ++a) {
-        if (nodes[a] < first || nodes[a] >= last) continue;
-        double* load = s.stress_load.data() + static_cast<std::size_t>(nodes[a]) * D2;
-        for (int i = 0; i < Dim; ++i) {
-          for (int j = 0; j < Dim; ++j) load[i * Dim + j] += share * stress(i, j);
-        }
+  for_each_owned_element(s, [&](Index e, const OwnedNodes& owned) {
+    const auto nodes = s.mesh.element_nodes(e);
+    const ElementGeometry<Dim> g = gather_geometry<Dim>(s.mesh, e);
+    Eigen::Matrix<double, Dim, Dim + 1> u;
+    for (int a = 0; a <= Dim; ++a) {
+      for (int i = 0; i < Dim; ++i)
+        u(i, a) = s.unknowns[static_cast<std::size_t>(nodes[a]) * B + i];
+    }
+    const Eigen::Matrix<double, Dim, Dim> grad_u = u * g.gradients.transpose();
+    const Eigen::Matrix<double, Dim, Dim> stress =
+        s.element_viscosity[e] * (grad_u + grad_u.transpose());
+    const double share = g.volume / (Dim + 1);
+    for (int a = 0; a <= Dim; ++a) {
+      if (!owned.contains(nodes[a])) continue;
+      double* load = s.stress_load.data() + static_cast<std::size_t>(nodes[a]) * D2;
+      for (int i = 0; i < Dim; ++i) {
+        for (int j = 0; j < Dim; ++j) load[i * Dim + j] += share * stress(i, j);
       }
     }
-  }
+  });
 }
 
 // ∇·S̃ per element, S̃ the projected stress: (∇·S̃)_i = Σ_a S̃_ij^a ∂_jN^a.
