@@ -26,6 +26,19 @@ std::size_t wall_of_key(std::uint64_t key) {
   return static_cast<std::size_t>(key >> 34) - 1;
 }
 
+// max(0, radius[0..n)) in 8 independent lanes (a single running max is one dependent
+// compare per particle, serial in prepare_step).
+double largest_radius(const double* radius, std::size_t n) {
+  double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    for (int k = 0; k < 8; ++k)
+      lane[k] = std::max(lane[k], radius[i + static_cast<std::size_t>(k)]);
+  }
+  for (; i < n; ++i) lane[0] = std::max(lane[0], radius[i]);
+  return *std::max_element(lane, lane + 8);
+}
+
 // A particle's force and torque summed over its contacts, as scalars: an Eigen Vec3 accumulator
 // goes through the stack in 2 + 1 pieces and stalls store forwarding once per contact.
 struct ForceTorqueSum {
@@ -302,8 +315,7 @@ void ContactModel::prepare_step(const particles::ParticleStore& s, std::size_t c
   previous_time_ = t;
   ++computes_;
   place_walls(t);
-  double a_max = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) a_max = std::max(a_max, s.radius[i]);
+  const double a_max = largest_radius(s.radius.data(), s.size());
   skin_ = settings_.skin > 0 ? settings_.skin : 0.2 * a_max;
   // The candidate grid of a triangulated wall must reach a_max + skin for the wall list.
   const double reach = a_max + skin_;
@@ -342,19 +354,20 @@ void ContactModel::particle_pairs(particles::ParticleStore& s, ThreadScratch& w,
     const int mat_i = particle_material(i);
     ForceTorqueSum sum_i;
     for (std::size_t k = begin; k < end; ++k) {
-      PairState& pair = list_.pair(k);
-      const auto j = static_cast<std::size_t>(pair.partner);
+      const auto j = static_cast<std::size_t>(list_.partner(k));
       const Vec3 gap(s.x[j] - xi.x(), s.y[j] - xi.y(), s.z[j] - xi.z());
       const double aj = s.radius[j];
       const double reach = ai + aj;
       const double d2 = gap.squaredNorm();
       if (d2 >= reach * reach) {
-        if (pair.touching) {  // (the history of a pair not touching is zero)
-          pair.touching = 0;
-          pair.history = ContactHistory{};
+        if (list_.touching(k)) {  // (the history of a pair not touching is zero)
+          list_.touching(k) = 0;
+          list_.history(k) = ContactHistory{};
         }
         continue;
       }
+      const bool touching = list_.touching(k) != 0;
+      ContactHistory& history = list_.history(k);
       const double d = std::sqrt(d2);
       const Vec3 n = gap / d;
       const Vec3 vj(s.vx[j], s.vy[j], s.vz[j]);
@@ -369,7 +382,7 @@ void ContactModel::particle_pairs(particles::ParticleStore& s, ThreadScratch& w,
       kin.effective_mass = mi * mj / (mi + mj);
       const PairCoefficients& c =
           coefficients_[static_cast<std::size_t>(mat_i * nm + particle_material(j))];
-      if (!pair.touching && (recorder_.is_analytic(i) || recorder_.is_analytic(j))) {
+      if (!touching && (recorder_.is_analytic(i) || recorder_.is_analytic(j))) {
         const double un = kin.relative_velocity.dot(n);
         const double ut = (kin.relative_velocity - un * n).norm();
         const Vec3 point = xi + (ai - 0.5 * kin.overlap) * n;
@@ -380,8 +393,8 @@ void ContactModel::particle_pairs(particles::ParticleStore& s, ThreadScratch& w,
           w.events.push_back({j, s.id[i], un, ut, point, -1, -1, {}});
         }
       }
-      const ContactResult r = evaluate_contact(c, kin, pair.history, !pair.touching, dt);
-      pair.touching = 1;
+      const ContactResult r = evaluate_contact(c, kin, history, !touching, dt);
+      list_.touching(k) = 1;
       // Torques a n × F_t ± M_r, component by component (see ForceTorqueSum).
       const Vec3& ft = r.tangential_force;
       const double cx = n.y() * ft.z() - n.z() * ft.y(), cy = n.z() * ft.x() - n.x() * ft.z(),
@@ -521,7 +534,7 @@ void ContactModel::compute(particles::ParticleStore& s, std::size_t count, doubl
   if (settings_.particle_contacts) {
     for (std::size_t i = w.begin; i < w.end; ++i) {
       if (list_.row_end(i) > list_.row_begin(i)) {  // rows sorted by partner: the last is largest
-        const auto last = static_cast<std::size_t>(list_.pair(list_.row_end(i) - 1).partner);
+        const auto last = static_cast<std::size_t>(list_.partner(list_.row_end(i) - 1));
         w.spill_end = std::max(w.spill_end, last + 1);
       }
     }
@@ -613,7 +626,7 @@ ContactModel::Overlap ContactModel::largest_overlap(const particles::ParticleSto
     list.build(s, count, 0.0);
     for (std::size_t i = 0; i < count; ++i) {
       for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
-        const auto j = static_cast<std::size_t>(list.pair(k).partner);
+        const auto j = static_cast<std::size_t>(list.partner(k));
         const double d = Vec3(s.x[j] - s.x[i], s.y[j] - s.y[i], s.z[j] - s.z[i]).norm();
         const double overlap = s.radius[i] + s.radius[j] - d;
         if (overlap > 0) consider(overlap, std::min(s.radius[i], s.radius[j]), s.id[i], s.id[j]);
@@ -623,8 +636,7 @@ ContactModel::Overlap ContactModel::largest_overlap(const particles::ParticleSto
   if (!walls_.empty()) {
     ContactModel& self = const_cast<ContactModel&>(*this);  // placements of time t (serial)
     self.place_walls(t);
-    double a_max = 0;
-    for (std::size_t i = 0; i < count; ++i) a_max = std::max(a_max, s.radius[i]);
+    const double a_max = largest_radius(s.radius.data(), count);
     for (Wall& w : self.walls_) {
       if (w.kind == WallKind::triangles &&
           (!w.surface->has_grid() || w.surface->grid_reach() < a_max)) {

@@ -61,10 +61,12 @@ void NeighbourList::build(const particles::ParticleStore& s, std::size_t count, 
     // Keep the old list for the carry-over of contact states (a new particle count: none).
     if (count == count_) {
       old_offsets_.swap(offsets_);
-      old_pairs_.swap(pairs_);
+      old_partners_.swap(partners_);
+      old_touching_.swap(touching_);
+      old_histories_.swap(histories_);
     } else {
       old_offsets_.assign(count + 1, 0);
-      old_pairs_.clear();
+      old_partners_.clear();
     }
     count_ = count;
   }
@@ -102,31 +104,31 @@ void NeighbourList::build(const particles::ParticleStore& s, std::size_t count, 
   {
     offsets_.assign(count + 1, 0);
     for (std::size_t i = 0; i < count; ++i) offsets_[i + 1] = offsets_[i] + row_count_[i];
-    pairs_.assign(offsets_[count], PairState{});
+    partners_.assign(offsets_[count], -1);
+    touching_.assign(offsets_[count], 0);
+    histories_.assign(offsets_[count], ContactHistory{});
     ++builds_;
   }
   moves_.reset(s, count);
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < count; ++i) {
     std::size_t k = offsets_[i];
-    for_each_candidate(
-        i, [&](std::uint32_t j) { pairs_[k++].partner = static_cast<std::int32_t>(j); });
-    PairState* row = pairs_.data() + offsets_[i];
-    PairState* row_end = pairs_.data() + offsets_[i + 1];
-    std::sort(row, row_end,
-              [](const PairState& a, const PairState& b) { return a.partner < b.partner; });
-    if (old_pairs_.empty()) continue;
+    for_each_candidate(i, [&](std::uint32_t j) { partners_[k++] = static_cast<std::int32_t>(j); });
+    const std::size_t row = offsets_[i], row_end = offsets_[i + 1];
+    std::sort(partners_.begin() + static_cast<std::ptrdiff_t>(row),
+              partners_.begin() + static_cast<std::ptrdiff_t>(row_end));
+    if (old_partners_.empty()) continue;
     // Carry the contact states over (both rows sorted by partner).
-    const PairState* old = old_pairs_.data() + old_offsets_[i];
-    const PairState* old_end = old_pairs_.data() + old_offsets_[i + 1];
-    for (PairState* p = row; p != row_end && old != old_end;) {
-      if (old->partner < p->partner) {
+    std::size_t old = old_offsets_[i];
+    const std::size_t old_end = old_offsets_[i + 1];
+    for (std::size_t p = row; p != row_end && old != old_end;) {
+      if (old_partners_[old] < partners_[p]) {
         ++old;
-      } else if (p->partner < old->partner) {
+      } else if (partners_[p] < old_partners_[old]) {
         ++p;
       } else {
-        p->history = old->history;
-        p->touching = old->touching;
+        histories_[p] = old_histories_[old];
+        touching_[p] = old_touching_[old];
         ++p;
         ++old;
       }

@@ -7,8 +7,8 @@
 //
 // The list is a half list in compressed rows: pair (i, j) with j > i is stored once, in row i,
 // rows sorted by j. Each pair carries the state of its contact: the tangential history ξ and
-// whether it touched at the previous step. On a rebuild the state of pairs present in both lists
-// is carried over (merge of the sorted rows).
+// whether it touched at the previous step (in arrays beside the partners'). On a rebuild the state
+// of pairs present in both lists is carried over (merge of the sorted rows).
 //
 // Every member function may be called by all threads of a parallel region (it shares its work
 // with orphaned `omp for` and serial parts with `omp single`, all ending with a barrier) or
@@ -24,12 +24,6 @@
 
 namespace riley::dem {
 
-struct PairState {
-  ContactHistory history;     // tangential spring elongation ξ, previous u_t
-  std::int32_t partner = -1;  // j
-  std::uint8_t touching = 0;  // in contact at the previous step
-};
-
 class NeighbourList {
  public:
   // Whether particles [0, count) moved more than skin/2 since the last build (or count changed,
@@ -38,13 +32,18 @@ class NeighbourList {
   void build(const particles::ParticleStore& s, std::size_t count, double skin);
 
   std::size_t particle_count() const { return count_; }
-  std::size_t pair_count() const { return pairs_.size(); }
+  std::size_t pair_count() const { return partners_.size(); }
   long build_count() const { return builds_; }
   double skin() const { return skin_; }
   std::size_t row_begin(std::size_t i) const { return offsets_[i]; }
   std::size_t row_end(std::size_t i) const { return offsets_[i + 1]; }
-  PairState& pair(std::size_t k) { return pairs_[k]; }
-  const PairState& pair(std::size_t k) const { return pairs_[k]; }
+  // Pair k: its partner j, whether it touched at the previous step, its tangential history ξ.
+  // Separate arrays: the distance test of a step streams only the partners.
+  std::int32_t partner(std::size_t k) const { return partners_[k]; }
+  std::uint8_t& touching(std::size_t k) { return touching_[k]; }
+  std::uint8_t touching(std::size_t k) const { return touching_[k]; }
+  ContactHistory& history(std::size_t k) { return histories_[k]; }
+  const ContactHistory& history(std::size_t k) const { return histories_[k]; }
 
  private:
   std::size_t count_ = 0;
@@ -61,7 +60,9 @@ class NeighbourList {
   std::vector<std::uint32_t> cell_particles_;
 
   std::vector<std::size_t> offsets_, old_offsets_;
-  std::vector<PairState> pairs_, old_pairs_;
+  std::vector<std::int32_t> partners_, old_partners_;
+  std::vector<std::uint8_t> touching_, old_touching_;
+  std::vector<ContactHistory> histories_, old_histories_;
   std::vector<std::uint32_t> row_count_;
 };
 

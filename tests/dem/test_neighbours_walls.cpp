@@ -54,7 +54,7 @@ TEST(NeighbourList, FindsExactlyTheBruteForcePairs) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     int previous = -1;
     for (std::size_t k = list.row_begin(i); k < list.row_end(i); ++k) {
-      const int j = list.pair(k).partner;
+      const int j = list.partner(k);
       EXPECT_GT(j, previous);             // rows sorted
       EXPECT_GT(j, static_cast<int>(i));  // half list
       previous = j;
@@ -71,9 +71,9 @@ TEST(NeighbourList, RebuildsOnlyAfterHalfTheSkinAndKeepsStates) {
   NeighbourList list;
   list.build(s, s.size(), skin);
   ASSERT_GT(list.pair_count(), 0u);
-  list.pair(0).history.displacement = Vec3(1, 2, 3);
-  list.pair(0).touching = 1;
-  const int partner = list.pair(0).partner;
+  list.history(0).displacement = Vec3(1, 2, 3);
+  list.touching(0) = 1;
+  const int partner = list.partner(0);
   EXPECT_FALSE(list.needs_rebuild(s, s.size()));
   s.x[7] += 0.49 * skin;  // less than skin/2
   EXPECT_FALSE(list.needs_rebuild(s, s.size()));
@@ -81,9 +81,9 @@ TEST(NeighbourList, RebuildsOnlyAfterHalfTheSkinAndKeepsStates) {
   EXPECT_TRUE(list.needs_rebuild(s, s.size()));
   list.build(s, s.size(), skin);
   // Particle 0's row still holds the same partner first (it did not move), with its state.
-  ASSERT_EQ(list.pair(list.row_begin(0)).partner, partner);
-  EXPECT_EQ(list.pair(list.row_begin(0)).history.displacement, Vec3(1, 2, 3));
-  EXPECT_EQ(list.pair(list.row_begin(0)).touching, 1);
+  ASSERT_EQ(list.partner(list.row_begin(0)), partner);
+  EXPECT_EQ(list.history(list.row_begin(0)).displacement, Vec3(1, 2, 3));
+  EXPECT_EQ(list.touching(list.row_begin(0)), 1);
   EXPECT_EQ(list.build_count(), 2);
 }
 
