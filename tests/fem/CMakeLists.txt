@@ -6,23 +6,13 @@ riley_add_test(test_fluid_exactness SOURCES test_fluid_exactness.cpp DEPENDS ril
   LABELS verification)
 riley_add_test(test_kovasznay SOURCES test_kovasznay.cpp DEPENDS riley_fem LABELS verification)
 # Tests that run examples through the riley program.
-if(TARGET riley)
-  riley_add_test(test_schaefer_turek SOURCES test_schaefer_turek.cpp DEPENDS riley_mesh
-    LABELS "verification;slow")
-  target_compile_definitions(test_schaefer_turek PRIVATE RILEY_EXECUTABLE="$<TARGET_FILE:riley>"
-    RILEY_SOURCE_DIR_FALLBACK="${CMAKE_SOURCE_DIR}")
-  add_dependencies(test_schaefer_turek riley)
-endif()
+riley_add_cli_test(test_schaefer_turek SOURCES test_schaefer_turek.cpp DEPENDS riley_mesh
+  LABELS "verification;slow")
 riley_add_test(test_ethier_steinman SOURCES test_ethier_steinman.cpp DEPENDS riley_fem
   LABELS verification)
 riley_add_test(test_power_law_poiseuille SOURCES test_power_law_poiseuille.cpp DEPENDS riley_fem
   LABELS verification)
 riley_add_test(test_cavity SOURCES test_cavity.cpp DEPENDS riley_fem LABELS verification)
 # Bad input and failing solves through the riley program.
-if(TARGET riley)
-  riley_add_test(test_fluid_bad_input SOURCES test_fluid_bad_input.cpp DEPENDS fmt::fmt
-    LABELS unit)
-  target_compile_definitions(test_fluid_bad_input PRIVATE RILEY_EXECUTABLE="$<TARGET_FILE:riley>"
-    RILEY_SOURCE_DIR_FALLBACK="${CMAKE_SOURCE_DIR}")
-  add_dependencies(test_fluid_bad_input riley)
-endif()
+riley_add_cli_test(test_fluid_bad_input SOURCES test_fluid_bad_input.cpp DEPENDS fmt::fmt
+  LABELS unit)

@@ -109,17 +109,19 @@ RunResult run_case(const fs::path& dir, const std::string& name, const std::stri
   std::ofstream(case_file) << text;
   RunResult r;
   r.out = dir / ("out_" + name);
-  r.status = fem::testing::run_riley("run " + case_file.string() + " --quiet -o " + r.out.string(),
-                                     dir / (name + ".log"));
-  r.log = fem::testing::read_text(dir / (name + ".log"));
+  const riley::test::CliResult run =
+      riley::test::run_riley("run " + case_file.string() + " --quiet -o " + r.out.string(), dir);
+  r.status = run.status;
+  r.log = run.output;
   return r;
 }
 
 class FluidBadInput : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ =
-        fem::testing::scratch_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = riley::test::scratch_directory(
+        std::string("riley_fem_") +
+        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     good_mesh_ = dir_ / "square.msh";
     std::ofstream(good_mesh_) << square_msh(false);
   }

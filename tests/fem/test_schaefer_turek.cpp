@@ -19,17 +19,17 @@ namespace fem = riley::fem;
 TEST(SchaeferTurek, Benchmark2D1DragAndLiftFromForcesCsv) {
   if (!riley::mesh::gmsh_available()) GTEST_SKIP() << "gmsh is not installed";
   const auto example = fem::testing::source_dir() / "examples" / "schaefer_turek";
-  const auto dir = fem::testing::scratch_dir("schaefer_turek");
+  const auto dir = riley::test::scratch_directory("riley_fem_schaefer_turek");
   riley::mesh::GmshJob job;
   job.geo_file = example / "channel_2d.geo";
   job.msh_file = dir / "channel_2d.msh";
   job.dimension = 2;
   riley::mesh::run_gmsh(job);
-  const int status = fem::testing::run_riley(
+  const riley::test::CliResult run = riley::test::run_riley(
       "run " + (example / "2d1.toml").string() + " --quiet -o " + (dir / "out").string() +
           " --set mesh.file='\"" + job.msh_file.string() + "\"'",
-      dir / "riley.log");
-  ASSERT_EQ(status, 0) << fem::testing::read_text(dir / "riley.log");
+      dir);
+  ASSERT_EQ(run.status, 0) << run.output;
   const auto rows = fem::testing::read_csv(dir / "out" / "forces.csv");
   ASSERT_EQ(rows.size(), 1u);
   ASSERT_EQ(rows[0].at("boundary"), "cylinder");
