@@ -1,5 +1,6 @@
 // The frozen-flow runner: particles tracked through a stored fluid solution on a mesh (thesis
-// §4.6: the T-junction workflow). Outputs (all in the output directory):
+// §4.6: the T-junction workflow), walls capturing the particles or, with particles.walls =
+// "contact" and [dem], DEM contact walls. Outputs (all in the output directory):
 //   fates.csv          t,injected,inside,lost,exited:<boundary>...,deposited:<boundary>...
 //                      (every output.counts steps and at the end)
 //   particles.csv      one row per particle at the end: id,status,boundary,t,x,y,z,vx,vy,vz,
@@ -20,6 +21,7 @@
 #include <memory>
 #include <optional>
 
+#include "app/dem_case.hpp"
 #include "app/named_choice.hpp"
 #include "app/particle_case.hpp"
 #include "app/runners.hpp"
@@ -31,6 +33,7 @@
 #include "coupling/injection.hpp"
 #include "coupling/mesh_boundaries.hpp"
 #include "coupling/mesh_flow.hpp"
+#include "coupling/mesh_walls.hpp"
 #include "coupling/nodal_flow_state.hpp"
 #include "coupling/particle_tracker.hpp"
 #include "io/csv_writer.hpp"
@@ -78,14 +81,17 @@ mesh::Mesh read_mesh(io::CaseFile& c) {
 }
 
 // [boundaries] <name> = "inlet" | "outlet" | "wall", one entry per named boundary of the mesh.
-std::vector<coupling::BoundarySpec> read_boundaries(io::CaseFile& c) {
+// Walls capture the particles that reach them (deposit) or, with contact_walls, are DEM walls.
+std::vector<coupling::BoundarySpec> read_boundaries(io::CaseFile& c, bool contact_walls) {
   std::vector<coupling::BoundarySpec> specs;
   for (const std::string& name : c.table_keys("boundaries")) {
     const std::string key = "boundaries." + name;
     coupling::BoundarySpec b;
     b.name = name;
     b.role = read_choice(c, key, coupling::BoundaryRole::wall, kRoles);
-    b.interaction = coupling::WallInteraction::deposit;
+    b.interaction = contact_walls && b.role == coupling::BoundaryRole::wall
+                        ? coupling::WallInteraction::contact
+                        : coupling::WallInteraction::deposit;
     b.where = c.where(key);
     specs.push_back(std::move(b));
   }
@@ -93,12 +99,6 @@ std::vector<coupling::BoundarySpec> read_boundaries(io::CaseFile& c) {
     c.fail("boundaries",
            "give the role of every named boundary of the mesh, e.g. "
            "[boundaries] inlet = \"inlet\", outlet = \"outlet\", wall = \"wall\"");
-  }
-  constexpr std::array<std::string_view, 2> kWalls{"deposit", "contact"};
-  if (c.choice("particles.walls", "deposit", kWalls) == "contact") {
-    c.fail("particles.walls",
-           "DEM wall contacts are not available in the frozen_flow runner yet "
-           "(the library has them: coupling::add_contact_walls); use \"deposit\"");
   }
   return specs;
 }
@@ -367,11 +367,21 @@ int run_frozen_flow_case(io::CaseFile& c, const RunContext& context) {
   model.history = read_history(c, dt);
 
   const mesh::Mesh mesh = read_mesh(c);
-  const coupling::MeshBoundaries boundaries(mesh, read_boundaries(c));
+  // particles.walls: "deposit" (a particle reaching a wall stays there) or "contact" (the mesh's
+  // walls are DEM walls with the contact law of [dem], thesis App. A).
+  constexpr std::array<std::string_view, 2> kWalls{"deposit", "contact"};
+  const bool contact_walls = c.choice("particles.walls", "deposit", kWalls) == "contact";
+  if (contact_walls && c.kind("dem") != io::ValueKind::table) {
+    c.fail("particles.walls",
+           "\"contact\" needs a [dem] table with the contact law and its parameters "
+           "(young_modulus, restitution, max_impact_speed, …: docs/case-reference/dem.md)");
+  }
+  const coupling::MeshBoundaries boundaries(mesh, read_boundaries(c, contact_walls));
   const coupling::NodalFlowState state = read_flow_state(c, mesh, model);
   coupling::MeshFlow flow(mesh);
   flow.set_steady(state);
 
+  std::unique_ptr<DemCase> dem;  // contacts; declared first: it outlives the tracker
   coupling::ParticleTracker tracker(boundaries, flow, model, dt, start);
   // Point releases first, then the injections (each in time order; the store sorts by time).
   std::vector<particles::Release> all;
@@ -398,19 +408,33 @@ int run_frozen_flow_case(io::CaseFile& c, const RunContext& context) {
     }
   }
   check_time_step(c, model, dt, smallest, density);
+  // [dem]: particle–particle contacts (dem.particle_contacts) and, with particles.walls =
+  // "contact", the mesh's walls; all particles have the default material of [dem].
+  {
+    ParticleCase particle_case;
+    particle_case.model = model;
+    particle_case.releases = all;
+    dem = read_dem_case(c, particle_case);
+  }
+  if (dem) {
+    if (contact_walls) coupling::add_contact_walls(boundaries, *dem->model, 0);
+    tracker.set_contacts(dem->model.get(), dem->model->settings().particle_contacts);
+  }
   const long counts_every = c.integer("output.counts", 10, 0, 1'000'000'000);
   const long vtp_every = c.integer("output.vtp", 100, 0, 1'000'000'000);
   c.reject_unknown_keys();
 
   core::info("riley: {} particles through a frozen flow on {} elements, {} steps of {} s",
              tracker.planned_count(), mesh.element_count(), step_count, dt);
+  tracker.prepare();
+  // Initial overlaps and a time step above the Hertz limit are refused before any output.
+  if (dem) check_dem_start(*dem, tracker.integrator(), c, dt);
   prepare_output(c, context);
   FrozenFlowOutputs outputs(context.output_directory, boundaries);
   core::install_interrupt_handler();
   core::ProgressLine progress(start, end, !context.quiet);
   core::WallTimer timer;
   double particle_steps = 0;
-  tracker.prepare();
   outputs.write_counts(tracker);
   if (vtp_every > 0) outputs.write_vtp(tracker, 0);
   tracker.run(std::numeric_limits<double>::infinity(), [&](const coupling::ParticleTracker& t) {

@@ -1,10 +1,12 @@
 // End-to-end tests of `riley run` with [simulation] type = "frozen_flow": tracers injected on a
 // grid through the inlet of a box in a uniform flow, counted per outlet and wall (every count is
-// known in closed form), a stored flow read from a VTU, and bad input refused before the run.
+// known in closed form), a stored flow read from a VTU, a sphere settling on DEM contact walls,
+// and bad input refused before the run.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -186,6 +188,102 @@ TEST(FrozenFlowCli, StoredFlowFromAVtuCountsEveryParticle) {
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.output.find("from another mesh"), std::string::npos) << bad.output;
   EXPECT_FALSE(fs::exists(scratch() / "bad" / "fates.csv"));
+}
+
+// A heavy sphere (a = 0.02, ρ_p = 2000) released at rest at z = 0.05 in a still fluid falls onto
+// the floor z_min. With particles.walls = "contact" the mesh's walls are DEM walls ([dem]: Hertz
+// with E = 1e7 Pa, ν = 0.25, e = 0.5): it bounces, settles and stays inside, resting a radius
+// above the floor less the Hertz static overlap δ = (3W/(4E*√a))^{2/3} = 7.5e-5 m (W its weight
+// in the fluid, E* = E/(2(1 − ν²))); 10 % of δ for the residual oscillation at t = 0.4 s. With
+// "deposit" it is captured by the floor.
+std::string drop_case(const std::string& walls, bool with_dem) {
+  std::string text = R"([simulation]
+type = "frozen_flow"
+
+[time]
+end = 0.4
+step = 1e-4
+
+[fluid]
+density = 1.0
+viscosity = 1e-5
+
+[mesh.box]
+cells = [3, 3, 3]
+
+[fluid.flow]
+type = "uniform"
+velocity = [0.0, 0.0, 0.0]
+)" + std::string(kBoxRoles) +
+                     R"(
+[forces]
+gravity = [0.0, 0.0, -9.81]
+
+[forces.history]
+method = "none"
+
+[particles]
+walls = ")" + walls + R"("
+
+[[particles.release]]
+positions = [[0.5, 0.45, 0.05]]
+radius = 0.02
+density = 2000.0
+
+[output]
+counts = 100
+vtp = 0
+)";
+  if (with_dem) {
+    text += R"(
+[dem]
+young_modulus = 1e7
+poisson_ratio = 0.25
+restitution = 0.5
+friction = 0.3
+max_impact_speed = 1.0
+)";
+  }
+  return text;
+}
+
+// The column `name` of the last row of a CSV file.
+std::string last_value(const fs::path& file, const std::string& name) {
+  const std::string text = read(file);
+  const std::vector<std::string> header = split(text.substr(0, text.find('\n')));
+  const std::vector<std::string> row = last_row(file);
+  for (std::size_t i = 0; i < header.size() && i < row.size(); ++i) {
+    if (header[i] == name) return row[i];
+  }
+  ADD_FAILURE() << "no column " << name << " in " << file;
+  return "";
+}
+
+TEST(FrozenFlowCli, ContactWallsHoldASettlingSphereThatDepositWallsCapture) {
+  Result r = run("run " + write_case("drop_contact.toml", drop_case("contact", true)).string() +
+                 " --quiet --output " + (scratch() / "drop_contact").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(last_value(scratch() / "drop_contact" / "fates.csv", "inside"), "1");
+  EXPECT_EQ(last_value(scratch() / "drop_contact" / "fates.csv", "deposited:z_min"), "0");
+  const double weight = (2000.0 - 1.0) * 4.0 / 3.0 * M_PI * std::pow(0.02, 3) * 9.81;
+  const double modulus = 1e7 / (2 * (1 - 0.25 * 0.25));
+  const double overlap = std::pow(3 * weight / (4 * modulus * std::sqrt(0.02)), 2.0 / 3.0);
+  const double z = std::stod(last_value(scratch() / "drop_contact" / "particles.csv", "z"));
+  EXPECT_NEAR(0.02 - z, overlap, 0.1 * overlap);
+
+  r = run("run " + write_case("drop_deposit.toml", drop_case("deposit", false)).string() +
+          " --quiet --output " + (scratch() / "drop_deposit").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(last_value(scratch() / "drop_deposit" / "fates.csv", "inside"), "0");
+  EXPECT_EQ(last_value(scratch() / "drop_deposit" / "fates.csv", "deposited:z_min"), "1");
+
+  // Contact walls need the contact parameters.
+  r = run("run " + write_case("drop_bad.toml", drop_case("contact", false)).string() +
+          " --quiet --output " + (scratch() / "drop_bad").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("particles.walls"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("needs a [dem] table"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(scratch() / "drop_bad"));
 }
 
 TEST(FrozenFlowCli, BadBoundariesAndInjectionsAreRefusedBeforeTheRun) {
