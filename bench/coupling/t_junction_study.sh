@@ -77,3 +77,6 @@ for run in a0.01_none a0.02_none a0.03_none a0.04_none a0.03_window_tail tracer_
 done | tee "$work/residence.txt"
 "$py" "$here/t_junction_paths.py" "$work/a0.03_none" --count 8 \
   --png "${figures}_paths.png" | tee "$work/paths.txt"
+# Bubbles and tracers released on the axes of the outlet vortices (x = 1.25, z = ±0.2).
+"$py" "$here/t_junction_core_release.py" "$riley" "$flow_vtu" "$example/$mesh" "$work" 2>/dev/null \
+  | tee "$work/core_release.txt"
