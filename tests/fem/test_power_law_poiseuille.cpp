@@ -89,36 +89,31 @@ Result channel(int cells, double n, double yield_stress, double regularization_r
           report.iterations};
 }
 
-}  // namespace
-
-TEST(PowerLawPoiseuille, ShearThinningProfileConvergesAtOptimalOrders) {
-  const Result r8 = channel(8, 0.5, 0.0, 1e-4);
-  const Result r16 = channel(16, 0.5, 0.0, 1e-4);
-  const Result r32 = channel(32, 0.5, 0.0, 1e-4);
+// Solves the channel on the three meshes, prints the errors and asserts the observed orders
+// between the two finer ones: ≥ 1.8 (velocity), ≥ 1.2 (pressure).
+void expect_optimal_orders(const char* label, double n, double yield_stress,
+                           double regularization_rate) {
+  const Result r8 = channel(8, n, yield_stress, regularization_rate);
+  const Result r16 = channel(16, n, yield_stress, regularization_rate);
+  const Result r32 = channel(32, n, yield_stress, regularization_rate);
   const double velocity_order = std::log2(r16.velocity / r32.velocity);
   const double pressure_order = std::log2(r16.pressure / r32.pressure);
   std::printf(
-      "power law n = 0.5: relative L2 errors u %.3e %.3e %.3e, p %.3e %.3e %.3e; orders "
-      "u %.2f %.2f, p %.2f %.2f; Picard %d %d %d\n",
-      r8.velocity, r16.velocity, r32.velocity, r8.pressure, r16.pressure, r32.pressure,
+      "%s: relative L2 errors u %.3e %.3e %.3e, p %.3e %.3e %.3e; orders u %.2f %.2f, p %.2f "
+      "%.2f; Picard %d %d %d\n",
+      label, r8.velocity, r16.velocity, r32.velocity, r8.pressure, r16.pressure, r32.pressure,
       std::log2(r8.velocity / r16.velocity), velocity_order, std::log2(r8.pressure / r16.pressure),
       pressure_order, r8.picard, r16.picard, r32.picard);
   EXPECT_GE(velocity_order, 1.8);
   EXPECT_GE(pressure_order, 1.2);
 }
 
+}  // namespace
+
+TEST(PowerLawPoiseuille, ShearThinningProfileConvergesAtOptimalOrders) {
+  expect_optimal_orders("power law n = 0.5", 0.5, 0.0, 1e-4);
+}
+
 TEST(HerschelBulkleyPoiseuille, RegularizedPlugFlowConvergesAtOptimalOrders) {
-  const Result r8 = channel(8, 0.5, 0.1, 0.1);
-  const Result r16 = channel(16, 0.5, 0.1, 0.1);
-  const Result r32 = channel(32, 0.5, 0.1, 0.1);
-  const double velocity_order = std::log2(r16.velocity / r32.velocity);
-  const double pressure_order = std::log2(r16.pressure / r32.pressure);
-  std::printf(
-      "Herschel-Bulkley n = 0.5, tau0 = 0.1: relative L2 errors u %.3e %.3e %.3e, p %.3e %.3e "
-      "%.3e; orders u %.2f %.2f, p %.2f %.2f; Picard %d %d %d\n",
-      r8.velocity, r16.velocity, r32.velocity, r8.pressure, r16.pressure, r32.pressure,
-      std::log2(r8.velocity / r16.velocity), velocity_order, std::log2(r8.pressure / r16.pressure),
-      pressure_order, r8.picard, r16.picard, r32.picard);
-  EXPECT_GE(velocity_order, 1.8);
-  EXPECT_GE(pressure_order, 1.2);
+  expect_optimal_orders("Herschel-Bulkley n = 0.5, tau0 = 0.1", 0.5, 0.1, 0.1);
 }
