@@ -47,8 +47,6 @@ mesh::Mesh read_mesh(io::CaseFile& c) {
     const std::filesystem::path path = c.directory() / c.text("mesh.file");
     try {
       return mesh::read_gmsh(path);
-    } catch (const core::InputError& e) {
-      c.fail("mesh.file", e.what());
     } catch (const std::exception& e) {
       c.fail("mesh.file", e.what());
     }

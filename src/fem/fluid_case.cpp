@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "fem/linear_solver.hpp"
+#include "mesh/gmsh_reader.hpp"
 
 namespace riley::fem {
 namespace {
@@ -93,6 +94,14 @@ BoundarySpec read_boundary(io::CaseFile& c, const std::string& name) {
 }
 
 }  // namespace
+
+mesh::Mesh read_case_mesh(const io::CaseFile& c, const FluidCase& fc) {
+  try {
+    return mesh::read_gmsh(fc.mesh_file, fc.mesh_options);
+  } catch (const std::exception& e) {
+    c.fail("mesh.file", e.what());
+  }
+}
 
 FluidCase read_fluid_case(io::CaseFile& c) {
   FluidCase fc;

@@ -163,6 +163,15 @@ TEST_F(FluidBadInput, AMeshBoundaryWithoutConditionIsNamed) {
   EXPECT_FALSE(fs::exists(r.out));
 }
 
+TEST_F(FluidBadInput, AMissingMeshFileNamesTheKeyAndTheFile) {
+  const RunResult r = run_case(dir_, "no_mesh", cavity_case(dir_ / "absent.msh"));
+  EXPECT_EQ(r.status, 1) << r.log;
+  EXPECT_NE(r.log.find("no_mesh.toml"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("'mesh.file'"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("absent.msh: cannot open the mesh file"), std::string::npos) << r.log;
+  EXPECT_FALSE(fs::exists(r.out));
+}
+
 TEST_F(FluidBadInput, Msh22IsRejectedWithHowToConvert) {
   const fs::path old = dir_ / "old.msh";
   std::ofstream(old) << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n";
