@@ -413,6 +413,7 @@ std::size_t FluidSolver::memory_bytes() const {
            bytes(s.history) + bytes(s.body_force) + bytes(s.rhs) + bytes(s.residual) +
            bytes(s.reactions) + bytes(s.increment) + bytes(s.constrained);
   if (s.anderson) total += s.anderson->memory_bytes();
+  total += s.solver->matrix_copy_bytes();
   total += static_cast<std::size_t>(s.partition.duplication() *
                                     static_cast<double>(s.mesh.element_count())) *
            sizeof(Index);

@@ -1,5 +1,6 @@
 #include "fem/linear_solver.hpp"
 
+#include <fmt/format.h>
 #include <petscksp.h>
 
 #include <atomic>
@@ -28,6 +29,50 @@ bool starts_option(const std::string& token) {
   return !(std::isdigit(static_cast<unsigned char>(c)) || c == '.');
 }
 
+// The value of option `name` under `prefix`, or "" if it is not set.
+std::string option_value(const std::string& prefix, const char* name) {
+  char value[256] = {};
+  PetscBool set = PETSC_FALSE;
+  check_petsc(PetscOptionsGetString(nullptr, prefix.c_str(), name, value, sizeof value, &set),
+              "PetscOptionsGetString");
+  return set ? std::string(value) : std::string();
+}
+
+// Block storage (SeqBAIJ) or scalar storage (SeqAIJ) for the matrix: "-mat_type baij" or
+// "-mat_type aij" in the options decides; without it, block storage for PETSc's own ILU (whose
+// block kernels make it faster), scalar storage for every other preconditioner (fieldsplit,
+// hypre, GAMG, LU, external factorization packages).
+bool uses_block_storage(const std::string& prefix) {
+  const std::string mat_type = option_value(prefix, "-mat_type");
+  if (mat_type == "baij" || mat_type == "seqbaij") return true;
+  if (!mat_type.empty()) return false;  // aij or seqaij (parse_petsc_options checks it)
+  // (PETSc 3.18 also factors SeqBAIJ in LU, but not with -pc_factor_shift_type.)
+  return option_value(prefix, "-pc_type") == "ilu" &&
+         option_value(prefix, "-pc_factor_mat_solver_type").empty();
+}
+
+// Copies the values of `matrix` into the PETSc SeqBAIJ matrix `block_matrix` on the node graph:
+// block after block along each node row, each block × block block stored column by column.
+void copy_block_values(const BlockCsrMatrix& matrix, Mat block_matrix) {
+  const BlockPattern& pattern = matrix.pattern();
+  const std::span<const Index> offsets = pattern.node_graph_offsets();
+  const std::vector<double>& values = matrix.values();
+  const int b = pattern.block();
+  PetscScalar* blocks = nullptr;
+  check_petsc(MatSeqBAIJGetArray(block_matrix, &blocks), "MatSeqBAIJGetArray");
+#pragma omp parallel for schedule(static)
+  for (Index r = 0; r < pattern.node_count(); ++r) {
+    const Index degree = offsets[r + 1] - offsets[r];
+    for (Index k = 0; k < degree; ++k) {
+      PetscScalar* block = blocks + static_cast<std::size_t>(b * b) * (offsets[r] + k);
+      for (int i = 0; i < b; ++i) {
+        for (int j = 0; j < b; ++j) block[j * b + i] = values[pattern.entry(r, k, i, j)];
+      }
+    }
+  }
+  check_petsc(MatSeqBAIJRestoreArray(block_matrix, &blocks), "MatSeqBAIJRestoreArray");
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> parse_petsc_options(const std::string& options) {
@@ -44,6 +89,13 @@ std::vector<std::pair<std::string, std::string>> parse_petsc_options(const std::
   if (!current.empty()) tokens.push_back(std::move(current));
   std::vector<std::pair<std::string, std::string>> result;
   for (const auto& token : tokens) {
+    if (!result.empty() && result.back().first == "-mat_type" && !starts_option(token)) {
+      if (token != "aij" && token != "seqaij" && token != "baij" && token != "seqbaij") {
+        throw core::InputError(
+            "petsc_options",
+            "-mat_type " + token + ": expected aij (scalar storage) or baij (block storage)");
+      }
+    }
     if (starts_option(token)) {
       result.emplace_back(token, "");
     } else if (!result.empty() && result.back().second.empty()) {
@@ -66,6 +118,11 @@ struct LinearSolver::Impl {
   MatNullSpace null_space = nullptr;
   Vec null_vector = nullptr;
   bool fields_set = false;
+  // Block storage (PETSc SeqBAIJ, one dense block per pair of neighbouring nodes): a copy of
+  // the values of `source` in PETSc's block order, refreshed by matrix_changed().
+  bool block_storage = false;
+  const BlockCsrMatrix* source = nullptr;
+  double copy_seconds = 0.0;     // of the last copy, reported with the next set-up
   std::vector<double> rhs_copy;  // KSP may project the right-hand side in place
 
   ~Impl() {
@@ -121,11 +178,24 @@ void LinearSolver::set_matrix(BlockCsrMatrix& matrix) {
   const PetscInt n = pattern.row_count();
   // PETSc takes non-const pointers but does not write to the pattern of a SeqAIJ matrix
   // created from arrays; the arrays are shared, not copied.
-  check_petsc(MatCreateSeqAIJWithArrays(PETSC_COMM_SELF, n, n,
-                                        const_cast<PetscInt*>(pattern.row_offsets().data()),
-                                        const_cast<PetscInt*>(pattern.columns().data()),
-                                        matrix.values().data(), &impl_->matrix),
-              "MatCreateSeqAIJWithArrays");
+  impl_->source = &matrix;
+  impl_->block_storage = pattern.block() > 1 && uses_block_storage(prefix_);
+  if (impl_->block_storage) {
+    check_petsc(MatCreate(PETSC_COMM_SELF, &impl_->matrix), "MatCreate");
+    check_petsc(MatSetSizes(impl_->matrix, n, n, n, n), "MatSetSizes");
+    check_petsc(MatSetType(impl_->matrix, MATSEQBAIJ), "MatSetType");
+    check_petsc(MatSeqBAIJSetPreallocationCSR(impl_->matrix, pattern.block(),
+                                              pattern.node_graph_offsets().data(),
+                                              pattern.node_graph_items().data(), nullptr),
+                "MatSeqBAIJSetPreallocationCSR");
+    copy_block_values(matrix, impl_->matrix);
+  } else {
+    check_petsc(MatCreateSeqAIJWithArrays(PETSC_COMM_SELF, n, n,
+                                          const_cast<PetscInt*>(pattern.row_offsets().data()),
+                                          const_cast<PetscInt*>(pattern.columns().data()),
+                                          matrix.values().data(), &impl_->matrix),
+                "MatCreateSeqAIJWithArrays");
+  }
   check_petsc(KSPSetOperators(impl_->ksp, impl_->matrix, impl_->matrix), "KSPSetOperators");
   check_petsc(KSPSetFromOptions(impl_->ksp), "KSPSetFromOptions");
   PC pc = nullptr;
@@ -142,6 +212,11 @@ void LinearSolver::set_matrix(BlockCsrMatrix& matrix) {
 }
 
 void LinearSolver::matrix_changed() {
+  if (impl_->block_storage) {
+    core::WallTimer timer;
+    copy_block_values(*impl_->source, impl_->matrix);
+    impl_->copy_seconds = timer.seconds();
+  }
   // Assembly of a matrix on fixed arrays only marks it changed (PETSc's object state), so
   // that the preconditioner is rebuilt.
   check_petsc(MatAssemblyBegin(impl_->matrix, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
@@ -188,7 +263,8 @@ LinearSolveReport LinearSolver::solve(std::span<const double> rhs, std::span<dou
   check_petsc(VecSet(impl_->solution, 0.0), "VecSet");
   core::WallTimer timer;
   int code = KSPSetUp(impl_->ksp);
-  report.setup_seconds = timer.seconds();
+  report.setup_seconds = timer.seconds() + impl_->copy_seconds;
+  impl_->copy_seconds = 0.0;
   timer.restart();
   if (code == 0) code = KSPSolve(impl_->ksp, impl_->rhs, impl_->solution);
   report.solve_seconds = timer.seconds();
@@ -215,7 +291,19 @@ std::string LinearSolver::describe() const {
   KSPGetType(impl_->ksp, &ksp_type);
   KSPGetPC(impl_->ksp, &pc);
   PCGetType(pc, &pc_type);
-  return std::string("KSP ") + (ksp_type ? ksp_type : "?") + ", PC " + (pc_type ? pc_type : "?");
+  const std::string storage = impl_->block_storage ? fmt::format("block storage (SeqBAIJ, {0}×{0})",
+                                                                 impl_->pattern->block())
+                                                   : std::string("scalar storage (SeqAIJ)");
+  return std::string("KSP ") + (ksp_type ? ksp_type : "?") + ", PC " + (pc_type ? pc_type : "?") +
+         ", " + storage;
+}
+
+std::size_t LinearSolver::matrix_copy_bytes() const {
+  if (!impl_->block_storage) return 0;
+  const BlockPattern& pattern = *impl_->pattern;
+  return pattern.nonzero_count() * sizeof(PetscScalar) +
+         (pattern.node_graph_items().size() + pattern.node_graph_offsets().size()) *
+             sizeof(PetscInt);
 }
 
 }  // namespace riley::fem

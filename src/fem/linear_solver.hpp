@@ -1,5 +1,12 @@
 #pragma once
-// Sparse linear solves with PETSc KSP/PC on Riley's own CSR arrays (no copy of the matrix).
+// Sparse linear solves with PETSc KSP/PC on Riley's own CSR arrays.
+//
+// Storage: for PETSc's own ILU (the default preconditioner) the matrix is copied into PETSc's block
+// format (SeqBAIJ, one dense (Dim+1)² block per pair of neighbouring nodes), whose block kernels
+// make the ILU(0) factorization and the triangular solves faster (docs/benchmarks/fluid.md, "Block
+// storage"); for every other preconditioner (fieldsplit, hypre, GAMG, MUMPS) PETSc uses the CSR
+// arrays themselves, with no copy. "-mat_type aij" or "-mat_type baij" in the options overrides the
+// choice.
 //
 // The solver is configured with PETSc's own option names, exactly as on a PETSc command line
 // ("-ksp_type gmres -pc_type hypre"), given in the case file. Each solver gets its own options
@@ -27,7 +34,7 @@ struct LinearSolveReport {
   double final_residual = 0.0;
   bool converged = false;
   std::string reason;          // PETSc's KSPConvergedReason name
-  double setup_seconds = 0.0;  // preconditioner set-up
+  double setup_seconds = 0.0;  // preconditioner set-up (with the block-storage copy)
   double solve_seconds = 0.0;  // Krylov iterations
 };
 
@@ -51,8 +58,10 @@ class LinearSolver {
   LinearSolveReport solve(std::span<const double> rhs, std::span<double> solution);
 
   const std::string& options_prefix() const { return prefix_; }
-  // The KSP/PC description (KSPView), for logs.
+  // The KSP/PC and matrix storage description, for logs.
   std::string describe() const;
+  // Memory of the block-storage copy of the matrix (0 with scalar storage).
+  std::size_t matrix_copy_bytes() const;
 
  private:
   struct Impl;
@@ -62,7 +71,8 @@ class LinearSolver {
 
 // Splits a PETSc options string into (name, value) pairs; value "" for flags. Names must start
 // with '-'; a token starting with '-' followed by a digit or '.' is a (negative) value.
-// Throws core::InputError (where = "petsc_options") on a value without a name.
+// Throws core::InputError (where = "petsc_options") on a value without a name, and on a
+// -mat_type other than aij or baij (the two storages of LinearSolver).
 std::vector<std::pair<std::string, std::string>> parse_petsc_options(const std::string& options);
 
 }  // namespace riley::fem

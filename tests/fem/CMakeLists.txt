@@ -20,3 +20,4 @@ riley_add_test(test_dynamic_subscales SOURCES test_dynamic_subscales.cpp DEPENDS
   LABELS verification)
 riley_add_test(test_volume_averaged SOURCES test_volume_averaged.cpp DEPENDS riley_fem
   LABELS verification)
+riley_add_test(test_matrix_storage SOURCES test_matrix_storage.cpp DEPENDS riley_fem LABELS unit)
