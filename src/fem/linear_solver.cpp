@@ -195,6 +195,9 @@ void LinearSolver::set_matrix(BlockCsrMatrix& matrix) {
                                           const_cast<PetscInt*>(pattern.columns().data()),
                                           matrix.values().data(), &impl_->matrix),
                 "MatCreateSeqAIJWithArrays");
+    // The node blocks, for the preconditioners that use them (GAMG aggregation, point-block
+    // relaxation).
+    check_petsc(MatSetBlockSize(impl_->matrix, pattern.block()), "MatSetBlockSize");
   }
   check_petsc(KSPSetOperators(impl_->ksp, impl_->matrix, impl_->matrix), "KSPSetOperators");
   check_petsc(KSPSetFromOptions(impl_->ksp), "KSPSetFromOptions");
