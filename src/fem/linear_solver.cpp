@@ -118,8 +118,8 @@ struct LinearSolver::Impl {
   MatNullSpace null_space = nullptr;
   Vec null_vector = nullptr;
   bool fields_set = false;
-  // Block storage (PETSc SeqBAIJ, one dense block per pair of neighbouring nodes): a copy of
-  // the values of `source` in PETSc's block order, refreshed by matrix_changed().
+  // Block storage (PETSc SeqBAIJ, one dense block per pair of neighbouring nodes): PETSc's
+  // matrix holds a copy of the values of `source` in block order, refreshed by matrix_changed().
   bool block_storage = false;
   const BlockCsrMatrix* source = nullptr;
   double copy_seconds = 0.0;     // of the last copy, reported with the next set-up
@@ -176,8 +176,6 @@ void LinearSolver::set_matrix(BlockCsrMatrix& matrix) {
   const BlockPattern& pattern = *impl_->pattern;
   static_assert(std::is_same_v<PetscInt, Index>, "PETSc must use 32-bit indices");
   const PetscInt n = pattern.row_count();
-  // PETSc takes non-const pointers but does not write to the pattern of a SeqAIJ matrix
-  // created from arrays; the arrays are shared, not copied.
   impl_->source = &matrix;
   impl_->block_storage = pattern.block() > 1 && uses_block_storage(prefix_);
   if (impl_->block_storage) {
@@ -190,6 +188,8 @@ void LinearSolver::set_matrix(BlockCsrMatrix& matrix) {
                 "MatSeqBAIJSetPreallocationCSR");
     copy_block_values(matrix, impl_->matrix);
   } else {
+    // PETSc takes non-const pointers but does not write to the pattern of a SeqAIJ matrix
+    // created from arrays; the arrays are shared, not copied.
     check_petsc(MatCreateSeqAIJWithArrays(PETSC_COMM_SELF, n, n,
                                           const_cast<PetscInt*>(pattern.row_offsets().data()),
                                           const_cast<PetscInt*>(pattern.columns().data()),
