@@ -99,7 +99,7 @@ int run_coupled_case(io::CaseFile& c, const RunContext& context) {
   const std::string method = c.choice("flow.recovery", "ppr", methods);
 
   // Everything that can be wrong with the input is checked before any output is written.
-  const mesh::Mesh mesh = fem::read_case_mesh(c, fc);
+  const mesh::Mesh mesh = fem::read_case_mesh(c, fc.mesh_file, fc.mesh_options);
   if (mesh.dimension != 3) {
     c.fail("mesh.file", "a coupled run needs a 3D mesh of tetrahedra (particles move in 3D)");
   }

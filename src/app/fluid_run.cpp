@@ -28,7 +28,7 @@ int run_fluid_case(io::CaseFile& c, const RunContext& context) {
   c.reject_unknown_keys();
 
   // Everything that can be wrong with the input is checked before any output is written.
-  const mesh::Mesh mesh = fem::read_case_mesh(c, fc);
+  const mesh::Mesh mesh = fem::read_case_mesh(c, fc.mesh_file, fc.mesh_options);
   const std::vector<fem::BoundaryCondition> conditions = fem::resolve_boundaries(c, fc, mesh);
   std::vector<LocatedProbe> probes = check_fluid_outputs(c, fc, mesh, conditions);
   fem::FluidSolver solver(mesh, fc.settings, conditions);

@@ -26,9 +26,9 @@
 #include "coupling/mesh_flow.hpp"
 #include "coupling/nodal_flow_state.hpp"
 #include "coupling/particle_tracker.hpp"
+#include "fem/fluid_case.hpp"
 #include "io/vtk_xml.hpp"
 #include "mesh/box_mesh.hpp"
-#include "mesh/gmsh_reader.hpp"
 #include "recovery/method.hpp"
 #include "recovery/recovery.hpp"
 
@@ -44,12 +44,7 @@ mesh::Mesh read_mesh(io::CaseFile& c) {
   const bool has_box = c.has("mesh.box");
   if (has_file == has_box) c.fail("mesh", "give either mesh.file (a gmsh .msh) or [mesh.box]");
   if (has_file) {
-    const std::filesystem::path path = c.directory() / c.text("mesh.file");
-    try {
-      return mesh::read_gmsh(path);
-    } catch (const std::exception& e) {
-      c.fail("mesh.file", e.what());
-    }
+    return fem::read_case_mesh(c, c.directory() / c.text("mesh.file"));
   }
   mesh::BoxSpec spec;
   const std::vector<long long> cells = c.integer_list("mesh.box.cells", 1, 1000);

@@ -95,9 +95,10 @@ BoundarySpec read_boundary(io::CaseFile& c, const std::string& name) {
 
 }  // namespace
 
-mesh::Mesh read_case_mesh(const io::CaseFile& c, const FluidCase& fc) {
+mesh::Mesh read_case_mesh(const io::CaseFile& c, const std::filesystem::path& path,
+                          const mesh::BuildOptions& options) {
   try {
-    return mesh::read_gmsh(fc.mesh_file, fc.mesh_options);
+    return mesh::read_gmsh(path, options);
   } catch (const std::exception& e) {
     c.fail("mesh.file", e.what());
   }

@@ -56,9 +56,10 @@ struct FluidCase {
 
 FluidCase read_fluid_case(io::CaseFile& c);
 
-// Reads the mesh of mesh.file; an unreadable or invalid mesh is an error that names the case
-// file's key as well as the mesh file (and its line).
-mesh::Mesh read_case_mesh(const io::CaseFile& c, const FluidCase& fc);
+// Reads the gmsh file `path` given by the case key mesh.file; an unreadable or invalid mesh is
+// an error that names the case file's key as well as the mesh file (and its line).
+mesh::Mesh read_case_mesh(const io::CaseFile& c, const std::filesystem::path& path,
+                          const mesh::BuildOptions& options = {});
 
 // Checks the boundary names against the mesh (errors at the key's place in the case file; every
 // named boundary of the mesh needs a condition) and turns profiles into expressions.
