@@ -40,6 +40,12 @@ void ensure_petsc_initialized() {
     PetscBool initialized = PETSC_FALSE;
     PetscInitialized(&initialized);
     if (initialized) return;
+    // A process not started by mpirun is an Open MPI singleton, which by default forks a
+    // runtime daemon (orted) in MPI_Init: 0.25 s of the start-up of every run on this machine
+    // (docs/benchmarks/fluid.md, "Start-up"). The solves use PETSC_COMM_SELF and never spawn
+    // processes, so an isolated singleton is enough. A value set by the user, and every launch by
+    // mpirun (whose processes are not singletons), is left as it is; other MPIs ignore it.
+    setenv("OMPI_MCA_ess_singleton_isolated", "1", /*overwrite=*/0);
     // Options that must be in place before PetscInitialize.
     PetscOptionsSetValue(nullptr, "-no_signal_handler", nullptr);
     PetscOptionsSetValue(nullptr, "-options_left", "no");
