@@ -32,6 +32,7 @@ constexpr std::array<std::string_view, 3> kRheologyNames = {"newtonian", "power_
 constexpr std::array<std::string_view, 2> kStabilizationNames = {"asgs", "oss"};
 constexpr std::array<std::string_view, 2> kProjectionNames = {"consistent", "lumped"};
 constexpr std::array<std::string_view, 2> kViscousNames = {"dropped", "projected_stress"};
+constexpr std::array<std::string_view, 2> kPredictorNames = {"previous", "constant_acceleration"};
 constexpr std::array<std::string_view, 5> kBoundaryNames = {"velocity", "no_slip", "outflow",
                                                             "traction", "slip"};
 constexpr std::array<std::string_view, 3> kProfileNames = {"uniform", "parabolic", "circular"};
@@ -136,6 +137,7 @@ FluidCase read_fluid_case(io::CaseFile& c) {
   s.viscous_residual =
       read_named(c, m + "viscous_residual", ViscousResidual::projected_stress, kViscousNames);
   s.dynamic_subscales = c.flag(m + "dynamic_subscales", false);
+  s.predictor = read_named(c, m + "predictor", Predictor::previous, kPredictorNames);
   s.steady = c.flag(m + "steady", false);
   s.picard_tolerance = c.number(m + "picard_tolerance", 1e-6, NumberRule::between(1e-14, 0.5));
   s.max_picard_iterations = static_cast<int>(c.integer(m + "max_picard_iterations", 20, 1, 10000));

@@ -20,6 +20,12 @@ enum class ViscousResidual {
   projected_stress  // ∇·Π(2ν∇ˢu_h), Π the L² projection, from the previous iterate
 };
 
+// The first Picard iterate of a time step (fluid_solver.cpp, FluidSolver::advance).
+enum class Predictor {
+  previous,               // u^{n+1,0} = u^n
+  constant_acceleration,  // u^{n+1,0} = u^n + Δt u̇^n: the Bossak update (4.57) with u̇^{n+1} = u̇^n
+};
+
 enum class BoundaryType {
   velocity,  // u = u_D(x, t) (constant, profile or expression per component)
   no_slip,   // u = 0
@@ -56,6 +62,7 @@ struct FluidSettings {
   // The first step is backward Euler (no initial acceleration is known; local error O(Δt²),
   // so the scheme stays second order), unless start_with_bossak is set.
   bool start_with_bossak = false;
+  Predictor predictor = Predictor::previous;
 
   double picard_tolerance = 1e-6;  // ‖R_i‖ ≤ tol ‖R_0‖, or ‖δu‖ ≤ tol ‖u‖
   int max_picard_iterations = 20;

@@ -334,6 +334,15 @@ PicardReport FluidSolver::advance(double dt) {
           c.history(old_unknowns[node * s.block + i], s.acceleration[node * s.dim + i]);
     }
   }
+  if (s.settings.predictor == Predictor::constant_acceleration && s.have_acceleration) {
+    // First iterate u^n + Δt u̇^n: (4.57) with u̇^{n+1} = u̇^n. It only moves the start of the
+    // Picard iterations (the Dirichlet values are set in picard()); the pressure starts at p^n.
+    for (std::size_t node = 0; node < nodes; ++node) {
+      for (int i = 0; i < s.dim; ++i) {
+        s.unknowns[node * s.block + i] += dt * s.acceleration[node * s.dim + i];
+      }
+    }
+  }
   if (!s.subscales.empty()) s.old_subscales = s.subscales;
   PicardReport report;
   try {

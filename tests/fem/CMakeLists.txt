@@ -16,6 +16,7 @@ riley_add_test(test_cavity SOURCES test_cavity.cpp DEPENDS riley_fem LABELS veri
 # Bad input and failing solves through the riley program.
 riley_add_cli_test(test_fluid_bad_input SOURCES test_fluid_bad_input.cpp DEPENDS fmt::fmt
   LABELS unit)
+riley_add_test(test_predictor SOURCES test_predictor.cpp DEPENDS riley_fem LABELS verification)
 riley_add_test(test_dynamic_subscales SOURCES test_dynamic_subscales.cpp DEPENDS riley_fem
   LABELS verification)
 riley_add_test(test_volume_averaged SOURCES test_volume_averaged.cpp DEPENDS riley_fem
