@@ -7,7 +7,7 @@
 # Usage: bench/fem/schaefer_turek_2d2.sh RILEY OUT_DIR [h_cylinder h_wake h_far [dt [end]]]
 #   RILEY      the riley executable (e.g. build-fluid/bin/riley)
 #   OUT_DIR    mesh, riley outputs, summary.csv and cd_cl.png go here
-#   h_*        mesh sizes of channel_2d.geo (m; defaults 0.001 0.008 0.02: the shipped mesh)
+#   h_*        mesh sizes of channel_2d.geo (m; not given: the geometry's own, the shipped mesh)
 #   dt, end    time step and end time (s; defaults 0.005 and 10)
 #   RAMP_LENGTH (environment) channel_2d.geo's ramp_length, the distance over which the size grows
 #              from h_cylinder to h_far (m; unset: the geometry's 0.25, the shipped mesh)
@@ -19,7 +19,7 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 example="$here/../../examples/schaefer_turek"
 riley="$(realpath "$1")"; out="$2"
-hc="${3:-0.001}"; hw="${4:-0.008}"; hf="${5:-0.02}"; dt="${6:-0.005}"; end="${7:-10}"
+dt="${6:-0.005}"; end="${7:-10}"
 # gmsh reads a -setnumber value that is not a number as 0: check the sizes here.
 positive() {  # NAME VALUE [MINIMUM]: VALUE is a number > MINIMUM (default 0)
   if ! awk -v v="$2" -v m="${3:-0}" 'BEGIN {exit !(v ~ /^[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?$/ && v + 0 > m)}'; then
@@ -27,16 +27,20 @@ positive() {  # NAME VALUE [MINIMUM]: VALUE is a number > MINIMUM (default 0)
     exit 2
   fi
 }
-positive h_cylinder "$hc"; positive h_wake "$hw"; positive h_far "$hf"; positive dt "$dt"
-positive end "$end"
+sizes=()  # the sizes given (all three or none): unset ones keep the geometry's defaults
+if (( $# >= 3 )); then
+  (( $# >= 5 )) || { echo "schaefer_turek_2d2.sh: give all three sizes h_cylinder h_wake h_far" >&2; exit 2; }
+  positive h_cylinder "$3"; positive h_wake "$4"; positive h_far "$5"
+  sizes=(-setnumber h_cylinder "$3" -setnumber h_wake "$4" -setnumber h_far "$5")
+fi
+positive dt "$dt"; positive end "$end"
 ramp=()  # unset: the geometry's own default
 if [[ -n "${RAMP_LENGTH:-}" ]]; then
   positive RAMP_LENGTH "$RAMP_LENGTH" 0.005  # the ramp starts 0.005 m from the cylinder (DistMin)
   ramp=(-setnumber ramp_length "$RAMP_LENGTH")
 fi
 mkdir -p "$out"
-gmsh -2 -format msh41 -setnumber h_cylinder "$hc" -setnumber h_wake "$hw" -setnumber h_far "$hf" \
-  "${ramp[@]}" "$example/channel_2d.geo" -o "$out/channel_2d.msh" \
+gmsh -2 -format msh41 "${sizes[@]}" "${ramp[@]}" "$example/channel_2d.geo" -o "$out/channel_2d.msh" \
   > "$out/gmsh.log"
 extra=()
 read -ra items <<< "${RILEY_SET:-}"
