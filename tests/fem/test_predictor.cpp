@@ -27,12 +27,6 @@ namespace fem = riley::fem;
 
 namespace {
 
-struct PredictedRun {
-  fem::testing::TransientRun run;
-  int picard_iterations = 0;
-  double last_first_residual = 0.0;  // ‖R_0‖ of the last step: the residual of the first iterate
-};
-
 riley::mesh::Mesh cube() {
   riley::mesh::BoxSpec spec;
   spec.cells = {4, 4, 4};
@@ -42,46 +36,28 @@ riley::mesh::Mesh cube() {
   return riley::mesh::make_box_mesh(spec);
 }
 
-PredictedRun run(fem::Predictor predictor, double dt, int steps) {
+fem::testing::TransientRun run(fem::Predictor predictor, double dt, int steps) {
   const auto exact = fem::testing::ethier_steinman(0.1, "cos(2*pi*t)", "-2*pi*sin(2*pi*t)");
-  const auto mesh = cube();
-
   fem::FluidSettings settings;
   settings.picard_tolerance = 1e-9;
   settings.max_picard_iterations = 30;
   settings.petsc_options = fem::testing::kIluGmres;
   settings.predictor = predictor;
-  settings.rheology.viscosity = exact.nu;
-  settings.rheology.density = 1.0;
-  settings.body_force = exact.body_force();
-  const auto u = exact.velocity();
-  fem::FluidSolver solver(mesh, settings,
-                          fem::testing::on_all_box_faces(3, fem::BoundaryType::velocity, u));
-  solver.set_initial_velocity(u);
-  solver.set_initial_pressure(exact.pressure());
-  solver.set_initial_acceleration(exact.acceleration());
-  PredictedRun r;
-  for (int k = 0; k < steps; ++k) {
-    const auto report = solver.advance(dt);
-    EXPECT_TRUE(report.converged) << "step " << k;
-    r.picard_iterations += report.iterations;
-    r.last_first_residual = report.residuals.front();
-  }
-  r.run.unknowns.assign(solver.unknowns().begin(), solver.unknowns().end());
-  r.run.errors = fem::solution_errors(solver, u, exact.pressure(), solver.time(), true);
-  return r;
+  return fem::testing::run_exact_flow(cube(), exact, settings, dt, steps,
+                                      /*exact_acceleration=*/true);
 }
 
 }  // namespace
 
 TEST(Predictor, SameSolutionFromACloserStart) {
-  const PredictedRun previous = run(fem::Predictor::previous, 0.025, 10);
-  const PredictedRun predicted = run(fem::Predictor::constant_acceleration, 0.025, 10);
+  const fem::testing::TransientRun previous = run(fem::Predictor::previous, 0.025, 10);
+  const fem::testing::TransientRun predicted =
+      run(fem::Predictor::constant_acceleration, 0.025, 10);
   const auto mesh = cube();
   fem::testing::TransientRun zero;
-  zero.unknowns.assign(previous.run.unknowns.size(), 0.0);
-  const double difference = fem::testing::velocity_difference(mesh, previous.run, predicted.run);
-  const double size = fem::testing::velocity_difference(mesh, previous.run, zero);
+  zero.unknowns.assign(previous.unknowns.size(), 0.0);
+  const double difference = fem::testing::velocity_difference(mesh, previous, predicted);
+  const double size = fem::testing::velocity_difference(mesh, previous, zero);
   std::printf(
       "Picard iterations: previous %d, constant acceleration %d; velocity difference "
       "%.3e of %.3e\n",

@@ -18,7 +18,9 @@ namespace riley::fem::testing {
 
 struct TransientRun {
   std::vector<double> unknowns;
-  SolutionErrors errors;  // at the final time, pressure mean removed
+  SolutionErrors errors;             // at the final time, pressure mean removed
+  int picard_iterations = 0;         // summed over the steps
+  double last_first_residual = 0.0;  // ‖R_0‖ of the last step: the residual of its first iterate
 };
 
 // Called before each step with the time the step ends at (e.g. to set α_f(t^{n+1})).
@@ -39,12 +41,14 @@ TransientRun run_exact_flow(const mesh::Mesh& mesh, const ExactFlow& exact, Flui
   solver.set_initial_velocity(u);
   solver.set_initial_pressure(exact.pressure());
   if (exact_acceleration) solver.set_initial_acceleration(exact.acceleration());
+  TransientRun r;
   for (int k = 0; k < steps; ++k) {
     if (before_step) before_step(solver, solver.time() + dt);
     const auto report = solver.advance(dt);
     EXPECT_TRUE(report.converged) << "step " << k;
+    r.picard_iterations += report.iterations;
+    r.last_first_residual = report.residuals.front();
   }
-  TransientRun r;
   r.unknowns.assign(solver.unknowns().begin(), solver.unknowns().end());
   r.errors = solution_errors(solver, u, exact.pressure(), solver.time(), true);
   return r;
