@@ -44,6 +44,16 @@ inline mesh::Mesh jittered_unit_square(int cells, std::uint64_t seed) {
   return mesh::make_box_mesh(spec);
 }
 
+// The cube [−1, 1]³ of the Ethier–Steinman tests: cells³ cubes, 6 tetrahedra each.
+inline mesh::Mesh ethier_steinman_cube(int cells) {
+  mesh::BoxSpec spec;
+  spec.cells = {cells, cells, cells};
+  spec.lower = {-1.0, -1.0, -1.0};
+  spec.upper = {1.0, 1.0, 1.0};
+  spec.split = mesh::BoxSplit::kuhn_six;
+  return mesh::make_box_mesh(spec);
+}
+
 inline FluidSettings newtonian(double viscosity, double density = 1.0) {
   FluidSettings s;
   s.rheology.viscosity = viscosity;

@@ -25,15 +25,6 @@ namespace fem = riley::fem;
 
 namespace {
 
-riley::mesh::Mesh cube(int cells) {
-  riley::mesh::BoxSpec spec;
-  spec.cells = {cells, cells, cells};
-  spec.lower = {-1.0, -1.0, -1.0};
-  spec.upper = {1.0, 1.0, 1.0};
-  spec.split = riley::mesh::BoxSplit::kuhn_six;
-  return riley::mesh::make_box_mesh(spec);
-}
-
 fem::FluidSettings method() {
   fem::FluidSettings settings;
   settings.picard_tolerance = 1e-9;
@@ -57,8 +48,8 @@ TEST(EthierSteinman, SpatialOrdersOnThreeMeshes) {
   double velocity[3], pressure[3];
   const int cells[3] = {4, 8, 12};
   for (int k = 0; k < 3; ++k) {
-    const fem::testing::TransientRun r =
-        run(cube(cells[k]), fem::testing::ethier_steinman(nu), dt, steps, true);
+    const fem::testing::TransientRun r = run(fem::testing::ethier_steinman_cube(cells[k]),
+                                             fem::testing::ethier_steinman(nu), dt, steps, true);
     velocity[k] = r.errors.velocity / r.errors.velocity_norm;
     pressure[k] = r.errors.pressure / r.errors.pressure_norm;
   }
@@ -76,7 +67,7 @@ TEST(EthierSteinman, SpatialOrdersOnThreeMeshes) {
 
 TEST(EthierSteinman, BossakIsSecondOrderInTime) {
   const auto exact = fem::testing::ethier_steinman(1.0, "cos(2*pi*t)", "-2*pi*sin(2*pi*t)");
-  const auto mesh = cube(4);
+  const auto mesh = fem::testing::ethier_steinman_cube(4);
   for (const bool exact_acceleration : {true, false}) {
     const double order = fem::testing::observed_time_order("Ethier-Steinman time", mesh, exact,
                                                            method(), 0.025, 10, exact_acceleration);

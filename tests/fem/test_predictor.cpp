@@ -27,15 +27,6 @@ namespace fem = riley::fem;
 
 namespace {
 
-riley::mesh::Mesh cube() {
-  riley::mesh::BoxSpec spec;
-  spec.cells = {4, 4, 4};
-  spec.lower = {-1.0, -1.0, -1.0};
-  spec.upper = {1.0, 1.0, 1.0};
-  spec.split = riley::mesh::BoxSplit::kuhn_six;
-  return riley::mesh::make_box_mesh(spec);
-}
-
 fem::testing::TransientRun run(fem::Predictor predictor, double dt, int steps) {
   const auto exact = fem::testing::ethier_steinman(0.1, "cos(2*pi*t)", "-2*pi*sin(2*pi*t)");
   fem::FluidSettings settings;
@@ -43,7 +34,8 @@ fem::testing::TransientRun run(fem::Predictor predictor, double dt, int steps) {
   settings.max_picard_iterations = 30;
   settings.petsc_options = fem::testing::kIluGmres;
   settings.predictor = predictor;
-  return fem::testing::run_exact_flow(cube(), exact, settings, dt, steps,
+  return fem::testing::run_exact_flow(fem::testing::ethier_steinman_cube(4), exact, settings, dt,
+                                      steps,
                                       /*exact_acceleration=*/true);
 }
 
@@ -53,7 +45,7 @@ TEST(Predictor, SameSolutionFromACloserStart) {
   const fem::testing::TransientRun previous = run(fem::Predictor::previous, 0.025, 10);
   const fem::testing::TransientRun predicted =
       run(fem::Predictor::constant_acceleration, 0.025, 10);
-  const auto mesh = cube();
+  const auto mesh = fem::testing::ethier_steinman_cube(4);
   fem::testing::TransientRun zero;
   zero.unknowns.assign(previous.unknowns.size(), 0.0);
   const double difference = fem::testing::velocity_difference(mesh, previous, predicted);
