@@ -109,8 +109,7 @@ int run_coupled_case(io::CaseFile& c, const RunContext& context) {
 
   fem::FluidSolver solver(mesh, fc.settings, conditions);
   solver.set_time(fc.start_time);
-  solver.set_initial_velocity(fc.initial_velocity);
-  if (fc.initial_pressure) solver.set_initial_pressure(*fc.initial_pressure);
+  fem::set_case_initial_state(c, fc, solver);
   const bool laplacian = model.forces.faxen;
   auto recovery =
       recovery::make_recovery(recovery::parse_method(method, c.where("flow.recovery")), mesh);

@@ -33,8 +33,7 @@ int run_fluid_case(io::CaseFile& c, const RunContext& context) {
   std::vector<LocatedProbe> probes = check_fluid_outputs(c, fc, mesh, conditions);
   fem::FluidSolver solver(mesh, fc.settings, conditions);
   solver.set_time(fc.start_time);
-  solver.set_initial_velocity(fc.initial_velocity);
-  if (fc.initial_pressure) solver.set_initial_pressure(*fc.initial_pressure);
+  fem::set_case_initial_state(c, fc, solver);
 
   core::info(
       "riley: fluid on {} ({} nodes, {} {}), {} unknowns; {} {}, {}",

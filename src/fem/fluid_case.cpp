@@ -8,6 +8,9 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
+#include "fem/fluid_solver.hpp"
+#include "fem/fluid_state_file.hpp"
 #include "fem/linear_solver.hpp"
 #include "mesh/gmsh_reader.hpp"
 
@@ -105,6 +108,35 @@ mesh::Mesh read_case_mesh(const io::CaseFile& c, const std::filesystem::path& pa
   }
 }
 
+void set_case_initial_state(const io::CaseFile& c, const FluidCase& fc, FluidSolver& solver) {
+  if (!fc.initial_fields) {
+    solver.set_initial_velocity(fc.initial_velocity);
+    if (fc.initial_pressure) solver.set_initial_pressure(*fc.initial_pressure);
+    return;
+  }
+  FluidState state;
+  FluidStateTransfer transfer;
+  try {
+    state = read_fluid_state(*fc.initial_fields, solver.mesh(), &transfer);
+  } catch (const std::exception& e) {
+    c.fail("fluid.initial.fields", e.what());
+  }
+  solver.set_initial_state(state.velocity, state.pressure, state.acceleration);
+  const std::string how =
+      transfer.same_mesh
+          ? std::string("the same mesh")
+          : fmt::format("interpolated from {} nodes{}", transfer.file_nodes,
+                        transfer.outside_nodes == 0
+                            ? std::string()
+                            : fmt::format("; {} nodes up to {:.3g} m outside it took its nearest "
+                                          "point",
+                                          transfer.outside_nodes, transfer.max_outside_distance));
+  core::info("riley: initial state from {} ({}; {}{})", fc.initial_fields->string(), how,
+             state.acceleration.empty() ? "no acceleration: the first step is backward Euler"
+                                        : "with its acceleration",
+             state.pressure.empty() ? "; no pressure" : "");
+}
+
 FluidCase read_fluid_case(io::CaseFile& c) {
   FluidCase fc;
   fc.mesh_file = c.directory() / c.text("mesh.file");
@@ -165,7 +197,17 @@ FluidCase read_fluid_case(io::CaseFile& c) {
            "per boundary (gmsh physical group) of the mesh");
   }
 
-  // Initial state.
+  // Initial state: expressions, or the fields of an earlier run (fluid_state_file.hpp).
+  if (c.has("fluid.initial.fields")) {
+    for (const char* other : {"fluid.initial.velocity", "fluid.initial.pressure"}) {
+      if (c.has(other)) {
+        c.fail(other,
+               "give either fluid.initial.fields (the fields of an earlier run) or "
+               "fluid.initial.velocity/pressure, not both");
+      }
+    }
+    fc.initial_fields = c.directory() / c.text("fluid.initial.fields");
+  }
   fc.initial_velocity = read_vector(c, "fluid.initial.velocity", Vec3::Zero(), "m/s");
   if (c.has("fluid.initial.pressure"))
     fc.initial_pressure = read_scalar(c, "fluid.initial.pressure", "Pa");

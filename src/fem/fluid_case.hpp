@@ -47,6 +47,8 @@ struct FluidCase {
   std::vector<BoundarySpec> boundaries;
   VectorExpression initial_velocity = constant_vector(0, 0, 0);
   std::optional<Expression> initial_pressure;
+  // fluid.initial.fields: a .vtu of an earlier run to start from (replaces the two above).
+  std::optional<std::filesystem::path> initial_fields;
   double start_time = 0.0;
   double end_time = 0.0;
   double time_step = 0.0;
@@ -55,6 +57,12 @@ struct FluidCase {
 };
 
 FluidCase read_fluid_case(io::CaseFile& c);
+
+class FluidSolver;
+// Sets the solver's initial state from the case: the expressions of [fluid.initial], or the
+// fields file (errors name the key fluid.initial.fields and the file), and logs where it came
+// from.
+void set_case_initial_state(const io::CaseFile& c, const FluidCase& fc, FluidSolver& solver);
 
 // Reads the gmsh file `path` given by the case key mesh.file; an unreadable or invalid mesh is
 // an error that names the case file's key as well as the mesh file (and its line).

@@ -24,6 +24,14 @@ io::UnstructuredGrid fluid_grid(const FluidSolver& solver) {
   }
   grid.point_data.push_back({"velocity", 3, std::move(velocity)});
   grid.point_data.push_back({"pressure", 1, std::move(pressure)});
+  if (solver.has_acceleration()) {
+    std::vector<double> acceleration(3 * nodes);
+    for (std::size_t node = 0; node < nodes; ++node) {
+      const Vec3 a = solver.acceleration(static_cast<mesh::Index>(node));
+      for (int i = 0; i < 3; ++i) acceleration[3 * node + i] = a[i];
+    }
+    grid.point_data.push_back({"acceleration", 3, std::move(acceleration)});
+  }
   if (!solver.settings().rheology.is_newtonian()) {
     const auto nu = solver.element_viscosities();
     grid.cell_data.push_back({"viscosity", 1, std::vector<double>(nu.begin(), nu.end())});

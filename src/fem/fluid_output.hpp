@@ -7,8 +7,10 @@
 
 namespace riley::fem {
 
-// Points, cells and the point data "velocity" (m/s, 3 components) and "pressure" (Pa), and the
-// cell data "viscosity" (kinematic, m²/s) for non-Newtonian fluids.
+// Points, cells and the point data "velocity" (m/s, 3 components) and "pressure" (Pa), in a
+// transient run once it is known "acceleration" (∂u/∂t, m/s², 3 components: what a run started
+// from these fields needs for a Bossak first step, fluid_state_file.hpp), and the cell data
+// "viscosity" (kinematic, m²/s) for non-Newtonian fluids.
 io::UnstructuredGrid fluid_grid(const FluidSolver& solver);
 
 struct PointSample {

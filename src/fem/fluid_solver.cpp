@@ -305,6 +305,27 @@ void FluidSolver::set_initial_acceleration(const VectorExpression& acceleration)
   s.have_acceleration = true;
 }
 
+void FluidSolver::set_initial_state(std::span<const double> velocity,
+                                    std::span<const double> pressure,
+                                    std::span<const double> acceleration) {
+  Impl& s = *impl_;
+  const auto nodes = static_cast<std::size_t>(s.mesh.node_count());
+  if (velocity.size() != 3 * nodes || (!pressure.empty() && pressure.size() != nodes) ||
+      (!acceleration.empty() && acceleration.size() != 3 * nodes)) {
+    throw std::invalid_argument("FluidSolver::set_initial_state: wrong sizes");
+  }
+  for (std::size_t node = 0; node < nodes; ++node) {
+    for (int i = 0; i < s.dim; ++i) {
+      s.unknowns[node * s.block + i] = velocity[3 * node + i];
+      if (!acceleration.empty()) s.acceleration[node * s.dim + i] = acceleration[3 * node + i];
+    }
+    if (!pressure.empty()) {
+      s.unknowns[node * s.block + s.dim] = pressure[node] / s.settings.rheology.density;
+    }
+  }
+  if (!acceleration.empty()) s.have_acceleration = true;
+}
+
 void FluidSolver::set_fluid_fraction(std::span<const double> nodal_fraction,
                                      std::span<const double> element_rate) {
   Impl& s = *impl_;
@@ -391,6 +412,18 @@ Vec3 FluidSolver::velocity(mesh::Index node) const {
 double FluidSolver::pressure(mesh::Index node) const {
   return impl_->settings.rheology.density *
          impl_->unknowns[static_cast<std::size_t>(node) * impl_->block + impl_->dim];
+}
+
+bool FluidSolver::has_acceleration() const {
+  return impl_->have_acceleration;
+}
+
+Vec3 FluidSolver::acceleration(mesh::Index node) const {
+  Vec3 a = Vec3::Zero();
+  for (int i = 0; i < impl_->dim; ++i) {
+    a[i] = impl_->acceleration[static_cast<std::size_t>(node) * impl_->dim + i];
+  }
+  return a;
 }
 
 std::span<const double> FluidSolver::unknowns() const {

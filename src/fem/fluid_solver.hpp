@@ -54,6 +54,11 @@ class FluidSolver {
   void set_initial_pressure(const Expression& pressure);
   // ∂u/∂t at the current time (m/s²): lets the first step use Bossak instead of backward Euler.
   void set_initial_acceleration(const VectorExpression& acceleration);
+  // The same from nodal values (3 per node; the pressure 1 per node, in Pa), e.g. the fields of
+  // an earlier run (fluid_state_file.hpp). An empty pressure leaves it; an empty acceleration
+  // leaves the first step backward Euler.
+  void set_initial_state(std::span<const double> velocity, std::span<const double> pressure,
+                         std::span<const double> acceleration);
 
   // Fluid fraction α_f at the nodes and ∂α_f/∂t per element (volume-averaged form, §4.8).
   void set_fluid_fraction(std::span<const double> nodal_fraction,
@@ -66,6 +71,9 @@ class FluidSolver {
 
   Vec3 velocity(mesh::Index node) const;    // m/s (z = 0 in 2D)
   double pressure(mesh::Index node) const;  // Pa
+  // ∂u/∂t at the nodes (m/s², z = 0 in 2D): known after the first transient step or when set.
+  bool has_acceleration() const;
+  Vec3 acceleration(mesh::Index node) const;
   // Unknowns interleaved per node: Dim velocity components, then p/ρ.
   std::span<const double> unknowns() const;
   // Effective kinematic viscosity of each element at the last assembly (m²/s).

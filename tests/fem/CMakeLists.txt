@@ -24,3 +24,5 @@ riley_add_test(test_volume_averaged SOURCES test_volume_averaged.cpp DEPENDS ril
 riley_add_test(test_matrix_storage SOURCES test_matrix_storage.cpp DEPENDS riley_fem LABELS unit)
 riley_add_test(test_do_nothing_outflow SOURCES test_do_nothing_outflow.cpp DEPENDS riley_fem
   LABELS verification)
+riley_add_test(test_fluid_state_file SOURCES test_fluid_state_file.cpp DEPENDS riley_fem
+  LABELS verification)

@@ -209,3 +209,48 @@ TEST_F(FluidBadInput, AFailingStepStopsAndKeepsTheLastGoodOutput) {
   ASSERT_EQ(forces.size(), 2u);
   EXPECT_NEAR(std::stod(forces.back().at("t")), 0.2, 1e-12);
 }
+
+TEST_F(FluidBadInput, ARunStartedFromTheFieldsOfAnotherContinuesIt) {
+  // 0 → 0.3 s, then 0.3 → 0.6 s from its last fields, against 0 → 0.6 s in one run: the same
+  // lid force at 0.6 s (the .vtu holds u, p and ∂u/∂t in Float64; ASGS with quasi-static
+  // subscales has no other state; Picard converges each step to 1e-8).
+  const std::string tolerance = "\n[fluid.solver]\npicard_tolerance = 1e-8\n";
+  const RunResult first = run_case(dir_, "first", cavity_case(good_mesh_, tolerance));
+  ASSERT_EQ(first.status, 0) << first.log;
+  std::string straight_text = cavity_case(good_mesh_, tolerance);
+  straight_text.replace(straight_text.find("end = 0.3"), 9, "end = 0.6");
+  const RunResult straight = run_case(dir_, "straight", straight_text);
+  ASSERT_EQ(straight.status, 0) << straight.log;
+  std::string continued_text = straight_text;
+  continued_text.replace(continued_text.find("end = 0.6"), 9, "start = 0.3\nend = 0.6");
+  continued_text += fmt::format("\n[fluid.initial]\nfields = \"{}\"\n",
+                                (first.out / "fluid" / "fluid_00000003.vtu").string());
+  const RunResult continued = run_case(dir_, "continued", continued_text);
+  ASSERT_EQ(continued.status, 0) << continued.log;
+  const auto a = fem::testing::read_csv(straight.out / "forces.csv");
+  const auto b = fem::testing::read_csv(continued.out / "forces.csv");
+  ASSERT_EQ(a.size(), 6u);
+  ASSERT_EQ(b.size(), 3u);
+  for (const char* component : {"fx", "fy"}) {
+    const double x = std::stod(a.back().at(component)), y = std::stod(b.back().at(component));
+    EXPECT_NEAR(y, x, 1e-6 * std::abs(x)) << component;
+  }
+}
+
+TEST_F(FluidBadInput, InitialFieldsThatCannotBeReadNameTheKeyAndTheFile) {
+  RunResult r = run_case(dir_, "no_fields",
+                         cavity_case(good_mesh_, "\n[fluid.initial]\nfields = \"absent.vtu\"\n"));
+  EXPECT_EQ(r.status, 1) << r.log;
+  EXPECT_NE(r.log.find("'fluid.initial.fields'"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("absent.vtu: not a .vtu written by Riley"), std::string::npos) << r.log;
+  EXPECT_FALSE(fs::exists(r.out));
+
+  r = run_case(dir_, "both",
+               cavity_case(good_mesh_,
+                           "\n[fluid.initial]\nfields = \"absent.vtu\"\n"
+                           "velocity = [0.0, 0.0, 0.0]\n"));
+  EXPECT_EQ(r.status, 1) << r.log;
+  EXPECT_NE(r.log.find("'fluid.initial.velocity'"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("not both"), std::string::npos) << r.log;
+  EXPECT_FALSE(fs::exists(r.out));
+}
