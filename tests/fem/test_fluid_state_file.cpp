@@ -215,6 +215,8 @@ TEST(FluidStateFile, NodesJustOutsideTakeTheNearestValuesAndAnotherDomainIsAnErr
   const riley::mesh::Mesh target = square(13, -0.015, 1.015, 9);
   fem::FluidStateTransfer transfer;
   const fem::FluidState state = fem::read_fluid_state(dir / "unit.vtu", target, &transfer);
+  std::printf("outside nodes: %d, at most %.4f m outside\n", transfer.outside_nodes,
+              transfer.max_outside_distance);
   EXPECT_EQ(transfer.outside_nodes, 4 * 13);
   EXPECT_GE(transfer.max_outside_distance, 0.015);
   EXPECT_LE(transfer.max_outside_distance, 0.025);
