@@ -86,8 +86,7 @@ dem::Wall read_wall(io::CaseFile& c, const std::string& key, const dem::Material
       w.axial_max = c.number(key + ".axial_max", NumberRule::any(), "m");
     read_motion(c, key, w, point);
   } else {
-    std::filesystem::path file = c.text(key + ".file");
-    if (file.is_relative()) file = c.directory() / file;
+    const std::filesystem::path file = c.file_path(key + ".file");
     const std::string boundary = c.text(key + ".boundary", "");
     try {
       w = dem::Wall::triangles(
@@ -188,8 +187,7 @@ std::unique_ptr<DemCase> read_dem_case(io::CaseFile& c, const ParticleCase& pc) 
         c.fail(key + ".half_v", "half_u and half_v must not be parallel");
       dem->fluxes.add_surface(name, dem::rectangle_surface(centre, u, v));
     } else {
-      std::filesystem::path file = c.text(key + ".file");
-      if (file.is_relative()) file = c.directory() / file;
+      const std::filesystem::path file = c.file_path(key + ".file");
       try {
         dem->fluxes.add_surface(
             name, std::make_shared<dem::TriangleSurface>(

@@ -44,7 +44,7 @@ mesh::Mesh read_mesh(io::CaseFile& c) {
   const bool has_box = c.has("mesh.box");
   if (has_file == has_box) c.fail("mesh", "give either mesh.file (a gmsh .msh) or [mesh.box]");
   if (has_file) {
-    return fem::read_case_mesh(c, c.directory() / c.text("mesh.file"));
+    return fem::read_case_mesh(c, c.file_path("mesh.file"));
   }
   mesh::BoxSpec spec;
   const std::vector<long long> cells = c.integer_list("mesh.box.cells", 1, 1000);
@@ -63,7 +63,7 @@ mesh::Mesh read_mesh(io::CaseFile& c) {
 // The velocity of a stored solution (VTU of `riley run` fluid cases): its points must be the
 // mesh's nodes.
 std::vector<double> read_stored_velocity(io::CaseFile& c, const mesh::Mesh& mesh) {
-  const std::filesystem::path path = c.directory() / c.text("flow.file");
+  const std::filesystem::path path = c.file_path("flow.file");
   const std::string array = c.text("flow.velocity", "velocity");
   io::VtkFileContents vtu;
   try {

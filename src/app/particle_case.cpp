@@ -76,7 +76,7 @@ history::Settings read_history(io::CaseFile& c, double time_step) {
   const std::string given = c.text("forces.history.coefficients", table_names.front());
   if (given.starts_with("file:")) {
     // A table written by `riley kernel-fit --output` (docs/kernel-fit.md), relative to the case.
-    const std::filesystem::path path = c.directory() / given.substr(5);
+    const std::filesystem::path path = c.file_path("forces.history.coefficients", "file:");
     try {
       h.kernel = history::load_kernel_table_file(path.string());
     } catch (const core::InputError& e) {

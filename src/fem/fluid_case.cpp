@@ -128,8 +128,8 @@ void set_case_initial_state(const io::CaseFile& c, const FluidCase& fc, FluidSol
           : fmt::format("interpolated from {} nodes{}", transfer.file_nodes,
                         transfer.outside_nodes == 0
                             ? std::string()
-                            : fmt::format("; {} nodes up to {:.3g} m outside it took its nearest "
-                                          "point",
+                            : fmt::format("; {} nodes up to {:.3g} m outside it took the value at "
+                                          "its nearest point",
                                           transfer.outside_nodes, transfer.max_outside_distance));
   core::info("riley: initial state from {} ({}; {}{})", fc.initial_fields->string(), how,
              state.acceleration.empty() ? "no acceleration: the first step is backward Euler"
@@ -139,7 +139,7 @@ void set_case_initial_state(const io::CaseFile& c, const FluidCase& fc, FluidSol
 
 FluidCase read_fluid_case(io::CaseFile& c) {
   FluidCase fc;
-  fc.mesh_file = c.directory() / c.text("mesh.file");
+  fc.mesh_file = c.file_path("mesh.file");
   fc.mesh_options.element_size = read_named(
       c, "mesh.element_size", mesh::ElementSizeDefinition::longest_edge, kElementSizeNames);
 
@@ -206,7 +206,7 @@ FluidCase read_fluid_case(io::CaseFile& c) {
                "fluid.initial.velocity/pressure, not both");
       }
     }
-    fc.initial_fields = c.directory() / c.text("fluid.initial.fields");
+    fc.initial_fields = c.file_path("fluid.initial.fields");
   }
   fc.initial_velocity = read_vector(c, "fluid.initial.velocity", Vec3::Zero(), "m/s");
   if (c.has("fluid.initial.pressure"))

@@ -442,6 +442,18 @@ std::string CaseFile::text(std::string_view key, std::string_view fallback) {
   return value;
 }
 
+std::filesystem::path CaseFile::file_path(std::string_view key, std::string_view prefix) {
+  const std::string value = text(key);
+  if (!value.starts_with(prefix)) {
+    fail_value(key, fmt::format("\"{}\"", value), fmt::format("a string \"{}FILE\"", prefix));
+  }
+  std::filesystem::path path = value.substr(prefix.size());
+  if (path.is_relative()) path = directory_ / path;
+  path = std::filesystem::absolute(path).lexically_normal();
+  set_path(impl_->resolved, key, std::string(prefix) + path.string());
+  return path;
+}
+
 std::string CaseFile::choice(std::string_view key, std::span<const std::string_view> allowed) {
   queried_.emplace(key);
   if (!find_node(impl_->root, key)) {

@@ -69,6 +69,10 @@ class CaseFile {
   bool flag(std::string_view key, bool fallback);
   std::string text(std::string_view key, std::string_view fallback);
   std::string text(std::string_view key);
+  // A file named by the string at `key` (after `prefix`, e.g. "file:", which the value must
+  // start with): a relative name is taken from the directory of the case file. The resolved case
+  // records the absolute path (after the prefix), so case.resolved.toml runs from any directory.
+  std::filesystem::path file_path(std::string_view key, std::string_view prefix = "");
   // A named choice: the value must be one of `allowed` (the message lists them).
   std::string choice(std::string_view key, std::string_view fallback,
                      std::span<const std::string_view> allowed);

@@ -254,3 +254,19 @@ TEST_F(FluidBadInput, InitialFieldsThatCannotBeReadNameTheKeyAndTheFile) {
   EXPECT_NE(r.log.find("not both"), std::string::npos) << r.log;
   EXPECT_FALSE(fs::exists(r.out));
 }
+
+TEST_F(FluidBadInput, TheResolvedCaseRunsFromItsOutputDirectory) {
+  // A relative mesh path is taken from the case file's directory; case.resolved.toml records it
+  // as an absolute path, so the resolved case repeats the run from anywhere.
+  const RunResult r = run_case(dir_, "relative", cavity_case("square.msh"));
+  ASSERT_EQ(r.status, 0) << r.log;
+  const std::string resolved = riley::test::read_text(r.out / "case.resolved.toml");
+  EXPECT_NE(resolved.find((dir_ / "square.msh").lexically_normal().string()), std::string::npos)
+      << resolved;
+  const fs::path again = dir_ / "again";
+  const riley::test::CliResult rerun = riley::test::run_riley(
+      "run " + (r.out / "case.resolved.toml").string() + " --quiet -o " + again.string(), dir_);
+  ASSERT_EQ(rerun.status, 0) << rerun.output;
+  EXPECT_EQ(riley::test::read_text(again / "forces.csv"),
+            riley::test::read_text(r.out / "forces.csv"));
+}
