@@ -207,10 +207,12 @@ FluidCase read_fluid_case(io::CaseFile& c) {
       }
     }
     fc.initial_fields = c.file_path("fluid.initial.fields");
+  } else {
+    // (Not read with fields: the resolved case would then hold both.)
+    fc.initial_velocity = read_vector(c, "fluid.initial.velocity", Vec3::Zero(), "m/s");
+    if (c.has("fluid.initial.pressure"))
+      fc.initial_pressure = read_scalar(c, "fluid.initial.pressure", "Pa");
   }
-  fc.initial_velocity = read_vector(c, "fluid.initial.velocity", Vec3::Zero(), "m/s");
-  if (c.has("fluid.initial.pressure"))
-    fc.initial_pressure = read_scalar(c, "fluid.initial.pressure", "Pa");
 
   // Time.
   fc.start_time = c.number("time.start", 0.0, NumberRule::any(), "s");

@@ -227,6 +227,14 @@ TEST_F(FluidBadInput, ARunStartedFromTheFieldsOfAnotherContinuesIt) {
                                 (first.out / "fluid" / "fluid_00000003.vtu").string());
   const RunResult continued = run_case(dir_, "continued", continued_text);
   ASSERT_EQ(continued.status, 0) << continued.log;
+  // Its resolved case repeats it (it names the fields file, and no initial velocity).
+  const riley::test::CliResult again =
+      riley::test::run_riley("run " + (continued.out / "case.resolved.toml").string() +
+                                 " --quiet -o " + (dir_ / "again").string(),
+                             dir_);
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(riley::test::read_text(dir_ / "again" / "forces.csv"),
+            riley::test::read_text(continued.out / "forces.csv"));
   const auto a = fem::testing::read_csv(straight.out / "forces.csv");
   const auto b = fem::testing::read_csv(continued.out / "forces.csv");
   ASSERT_EQ(a.size(), 6u);
