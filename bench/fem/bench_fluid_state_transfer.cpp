@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "fem/fluid_output.hpp"
 #include "fem/fluid_state_file.hpp"
 #include "io/vtk_xml.hpp"
 #include "mesh/box_mesh.hpp"
@@ -30,15 +31,7 @@ riley::mesh::Mesh box(int dim, int cells) {
 fs::path fields_file(const riley::mesh::Mesh& mesh, int dim, int cells) {
   const fs::path file = fs::temp_directory_path() / ("riley_bench_state_" + std::to_string(dim) +
                                                      "d_" + std::to_string(cells) + ".vtu");
-  riley::io::UnstructuredGrid grid;
-  grid.points = mesh.coordinates;
-  const int n = mesh.nodes_per_element();
-  grid.connectivity.assign(mesh.elements.begin(), mesh.elements.end());
-  for (riley::mesh::Index e = 0; e < mesh.element_count(); ++e) {
-    grid.offsets.push_back(static_cast<std::int64_t>(e + 1) * n);
-    grid.types.push_back(static_cast<std::uint8_t>(dim == 2 ? riley::io::CellType::triangle
-                                                            : riley::io::CellType::tetrahedron));
-  }
+  riley::io::UnstructuredGrid grid = fem::mesh_grid(mesh);
   std::vector<double> vector_field, scalar_field;
   for (riley::mesh::Index node = 0; node < mesh.node_count(); ++node) {
     const riley::Vec3 x = mesh.node(node);

@@ -2,8 +2,7 @@
 
 namespace riley::fem {
 
-io::UnstructuredGrid fluid_grid(const FluidSolver& solver) {
-  const mesh::Mesh& m = solver.mesh();
+io::UnstructuredGrid mesh_grid(const mesh::Mesh& m) {
   io::UnstructuredGrid grid;
   grid.points = m.coordinates;
   const int n = m.nodes_per_element();
@@ -15,6 +14,12 @@ io::UnstructuredGrid fluid_grid(const FluidSolver& solver) {
   grid.types.assign(static_cast<std::size_t>(m.element_count()),
                     static_cast<std::uint8_t>(m.dimension == 2 ? io::CellType::triangle
                                                                : io::CellType::tetrahedron));
+  return grid;
+}
+
+io::UnstructuredGrid fluid_grid(const FluidSolver& solver) {
+  const mesh::Mesh& m = solver.mesh();
+  io::UnstructuredGrid grid = mesh_grid(m);
   const std::size_t nodes = static_cast<std::size_t>(m.node_count());
   std::vector<double> velocity(3 * nodes), pressure(nodes);
   for (std::size_t node = 0; node < nodes; ++node) {

@@ -7,6 +7,9 @@
 
 namespace riley::fem {
 
+// The mesh alone as a VTK unstructured grid: points and cells (triangles or tetrahedra), no data.
+io::UnstructuredGrid mesh_grid(const mesh::Mesh& mesh);
+
 // Points, cells and the point data "velocity" (m/s, 3 components) and "pressure" (Pa), in a
 // transient run once it is known "acceleration" (∂u/∂t, m/s², 3 components: what a run started
 // from these fields needs for a Bossak first step, fluid_state_file.hpp), and the cell data

@@ -40,6 +40,13 @@ const std::vector<double>* point_array(const io::VtkFileContents& f, const std::
                            "points",
                            name, components, f.point_count));
   }
+  for (std::size_t k = 0; k < values->size(); ++k) {
+    if (!std::isfinite((*values)[k])) {
+      throw core::InputError(where, fmt::format("point array \"{}\" holds {} at point {}: "
+                                                "expected finite values",
+                                                name, (*values)[k], k / components));
+    }
+  }
   return values;
 }
 

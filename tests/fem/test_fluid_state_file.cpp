@@ -11,7 +11,8 @@
 //    maximum norm noisy: 1.79, 1.82); the target is a jittered 37 × 37 mesh.
 //  - Nodes outside the file's mesh within h_e/4 take a convex combination of the file's values;
 //    a mesh of a larger domain is an error naming the file.
-//  - Malformed files are errors naming the file and what was expected.
+//  - Malformed files (no velocity, wrong shapes, NaN, no cells) are errors naming the file and
+//    what was expected.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -127,14 +128,7 @@ TEST(FluidStateFile, ARestartOnTheSameMeshContinuesTheRun) {
 void write_fields(const fs::path& file, const riley::mesh::Mesh& mesh,
                   const std::function<double(const Vec3&)>& f,
                   const std::function<double(const Vec3&)>& g) {
-  riley::io::UnstructuredGrid grid;
-  grid.points = mesh.coordinates;
-  const int n = mesh.nodes_per_element();
-  grid.connectivity.assign(mesh.elements.begin(), mesh.elements.end());
-  for (riley::mesh::Index e = 0; e < mesh.element_count(); ++e) {
-    grid.offsets.push_back(static_cast<std::int64_t>(e + 1) * n);
-    grid.types.push_back(static_cast<std::uint8_t>(riley::io::CellType::triangle));
-  }
+  riley::io::UnstructuredGrid grid = fem::mesh_grid(mesh);
   std::vector<double> velocity, pressure, acceleration;
   for (riley::mesh::Index node = 0; node < mesh.node_count(); ++node) {
     const Vec3 x = mesh.node(node);
@@ -274,13 +268,7 @@ TEST(FluidStateFile, MalformedFilesAreErrorsThatSayWhatWasExpected) {
   message = error_of(dir / "text.vtu", target);
   EXPECT_NE(message.find("text.vtu: not a .vtu written by Riley"), std::string::npos) << message;
 
-  riley::io::UnstructuredGrid no_velocity;
-  no_velocity.points = target.coordinates;
-  no_velocity.connectivity.assign(target.elements.begin(), target.elements.end());
-  for (riley::mesh::Index e = 0; e < target.element_count(); ++e) {
-    no_velocity.offsets.push_back(3 * (e + 1));
-    no_velocity.types.push_back(static_cast<std::uint8_t>(riley::io::CellType::triangle));
-  }
+  riley::io::UnstructuredGrid no_velocity = fem::mesh_grid(target);
   no_velocity.point_data.push_back(
       {"pressure", 1, std::vector<double>(static_cast<std::size_t>(target.node_count()), 0.0)});
   riley::io::write_vtu(dir / "no_velocity.vtu", no_velocity);
@@ -303,6 +291,25 @@ TEST(FluidStateFile, MalformedFilesAreErrorsThatSayWhatWasExpected) {
   message = error_of(dir / "scalar.vtu", target);
   EXPECT_NE(message.find("\"velocity\" must hold 3 Float64 value(s) per point"), std::string::npos)
       << message;
+
+  // A NaN in the pressure, and a file with points but no cells.
+  riley::io::UnstructuredGrid not_finite = no_velocity;
+  not_finite.point_data.clear();
+  std::vector<double> pressure(static_cast<std::size_t>(target.node_count()), 0.0);
+  pressure[7] = std::nan("");
+  not_finite.point_data.push_back({"velocity", 3, std::vector<double>(3 * pressure.size(), 0.0)});
+  not_finite.point_data.push_back({"pressure", 1, pressure});
+  riley::io::write_vtu(dir / "nan.vtu", not_finite);
+  message = error_of(dir / "nan.vtu", target);
+  EXPECT_NE(message.find("\"pressure\" holds nan at point 7: expected finite values"),
+            std::string::npos)
+      << message;
+  riley::io::UnstructuredGrid no_cells;
+  no_cells.points = target.coordinates;
+  no_cells.point_data.push_back({"velocity", 3, std::vector<double>(3 * pressure.size(), 0.0)});
+  riley::io::write_vtu(dir / "no_cells.vtu", no_cells);
+  message = error_of(dir / "no_cells.vtu", target);
+  EXPECT_NE(message.find("no_cells.vtu: the file has no cells"), std::string::npos) << message;
   fs::remove_all(dir);
 }
 
