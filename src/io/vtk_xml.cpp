@@ -204,15 +204,15 @@ VtkFileContents read_vtk_xml(const std::filesystem::path& path) {
     const std::string type = attribute(tag, "type");
     if (type == "Float64") {
       std::vector<double> v(bytes / sizeof(double));
-      std::memcpy(v.data(), data, bytes);
+      if (bytes > 0) std::memcpy(v.data(), data, bytes);  // (empty arrays: v.data() may be null)
       a.values = std::move(v);
     } else if (type == "Int64") {
       std::vector<std::int64_t> v(bytes / sizeof(std::int64_t));
-      std::memcpy(v.data(), data, bytes);
+      if (bytes > 0) std::memcpy(v.data(), data, bytes);  // (empty arrays: v.data() may be null)
       a.values = std::move(v);
     } else if (type == "UInt8") {
       std::vector<std::uint8_t> v(bytes);
-      std::memcpy(v.data(), data, bytes);
+      if (bytes > 0) std::memcpy(v.data(), data, bytes);  // (empty arrays: v.data() may be null)
       a.values = std::move(v);
     } else {
       throw std::runtime_error(path.string() + ": unsupported array type " + type);
