@@ -3,9 +3,12 @@ that is too short for the window of schaefer_turek_2d2.py): for every lift perio
 forces.csv, between upward zero crossings of C_L − (max + min)/2, max C_L and max C_D (the
 parabola-refined peaks of schaefer_turek_2d2.py), min C_L (the smallest sample), half the
 peak-to-peak lift and St = D/(period Ū). Coefficients as in schaefer_turek_2d2.py.
+--from T leaves out the rows before T (s): the start of a run from rest, whose force spikes
+would otherwise set (max + min)/2 (an impulsive start in OpenFOAM: openfoam_cylinder.sh).
 
-Usage: /usr/bin/python3 schaefer_turek_periods.py FORCES_CSV
+Usage: /usr/bin/python3 schaefer_turek_periods.py FORCES_CSV [--from T]
 """
+import argparse
 import csv
 import os
 import sys
@@ -17,19 +20,24 @@ from schaefer_turek_2d2 import D, RHO, U_MEAN, peak  # noqa: E402
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: schaefer_turek_periods.py FORCES_CSV")
+    parser = argparse.ArgumentParser(description="Per-period forces of a 2D-2 run.")
+    parser.add_argument("forces_csv", metavar="FORCES_CSV")
+    parser.add_argument("--from", dest="start", type=float, default=None, metavar="T",
+                        help="leave out the rows before T (s)")
+    args = parser.parse_args()
     scale = 2.0 / (RHO * U_MEAN * U_MEAN * D)
     t, cd, cl = [], [], []
-    with open(sys.argv[1]) as f:
+    with open(args.forces_csv) as f:
         for row in csv.DictReader(f):
-            if row["boundary"] == "cylinder":
+            if row["boundary"] == "cylinder" and (args.start is None
+                                                   or float(row["t"]) >= args.start):
                 t.append(float(row["t"]))
                 cd.append(scale * float(row["fx"]))
                 cl.append(scale * float(row["fy"]))
     t, cd, cl = np.array(t), np.array(cd), np.array(cl)
     if len(t) < 3:
-        sys.exit(f"{sys.argv[1]}: fewer than 3 rows for the cylinder")
+        sys.exit(f"{args.forces_csv}: fewer than 3 rows for the cylinder"
+                 + ("" if args.start is None else f" from t = {args.start}"))
     middle = 0.5 * (cl.max() + cl.min())
     crossings = [t[i - 1] + (t[i] - t[i - 1]) * (middle - cl[i - 1]) / (cl[i] - cl[i - 1])
                  for i in range(1, len(cl)) if cl[i - 1] < middle <= cl[i]]
