@@ -2,7 +2,8 @@
 forces.csv, see openfoam_cylinder.sh): C_L and C_D against the phase of the period, from the
 last upward crossing of C_L through (max + min)/2 but one to the last, with the reference
 intervals of max C_L and max C_D (Schäfer & Turek 1996) and each run's (max + min)/2 lift
-offset; the middle panel enlarges the lift maximum.
+offset (maxima refined by a parabola, as in schaefer_turek_periods.py); the middle panel
+enlarges the lift maximum.
 
 Usage: /usr/bin/python3 schaefer_turek_compare.py OUT_PNG LABEL=FORCES_CSV[@T_FROM] ...
   T_FROM (s): rows before it are left out (a run from rest starts with force spikes)
@@ -14,7 +15,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from schaefer_turek_2d2 import D, REFERENCE, RHO, U_MEAN  # noqa: E402
+from schaefer_turek_2d2 import D, REFERENCE, RHO, U_MEAN, peak  # noqa: E402
 
 
 def last_period(path, start):
@@ -43,20 +44,23 @@ def main():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (lift, peak, drag) = plt.subplots(1, 3, figsize=(16, 4.8))
+    fig, (lift, zoom, drag) = plt.subplots(1, 3, figsize=(16, 4.8))
     for item in sys.argv[2:]:
         label, _, source = item.partition("=")
         path, _, start = source.partition("@")
         phase, cl, cd = last_period(path, float(start) if start else 0.0)
-        offset = 0.5 * (cl.max() + cl.min())
+        every = np.ones(len(phase), dtype=bool)
+        high = peak(phase, cl, every)  # as schaefer_turek_periods.py: parabola-refined maximum
+        offset = 0.5 * (high + cl.min())
         line, = lift.plot(phase, cl, lw=1.2,
-                          label=f"{label}: max {cl.max():.4f}, (max+min)/2 {offset:+.4f}")
+                          label=f"{label}: max {high:.4f}, (max+min)/2 {offset:+.4f}")
         lift.axhline(offset, color=line.get_color(), lw=0.6, ls=":")
-        peak.plot(phase, cl, lw=1.2, color=line.get_color())
-        drag.plot(phase, cd, lw=1.2, color=line.get_color(), label=f"{label}: max {cd.max():.4f}")
+        zoom.plot(phase, cl, lw=1.2, color=line.get_color())
+        drag.plot(phase, cd, lw=1.2, color=line.get_color(),
+                  label=f"{label}: max {peak(phase, cd, every):.4f}")
     lift.axhspan(*REFERENCE["max_cl"], color="green", alpha=0.25, label="max C_L interval")
-    peak.axhspan(*REFERENCE["max_cl"], color="green", alpha=0.25)
-    peak.set(xlim=(0.15, 0.35), ylim=(0.95, 1.07), xlabel="phase in the last lift period",
+    zoom.axhspan(*REFERENCE["max_cl"], color="green", alpha=0.25)
+    zoom.set(xlim=(0.15, 0.35), ylim=(0.95, 1.07), xlabel="phase in the last lift period",
              ylabel="C_L", title="lift near its maximum")
     drag.axhspan(*REFERENCE["max_cd"], color="green", alpha=0.25, label="max C_D interval")
     lift.set(xlabel="phase in the last lift period", ylabel="C_L", title="lift")
