@@ -56,9 +56,11 @@ sed -i "s/@END@/$end/g; s/@CO@/$co/g; s/@DT@/0.0002/g" "$case/system/controlDict
 cp "$here/../../examples/schaefer_turek/channel_2d.geo" "$case/"
 gmsh -3 -format msh22 -setnumber h_cylinder "$h_cylinder" -setnumber h_wake "$h_wake" \
   -setnumber h_far "$h_far" -setnumber ramp_length "$ramp" -setnumber QUADS "$quads" \
-  -setnumber depth "$depth" "$case/channel_3d.geo" -o "$case/channel_3d.msh" > "$case/gmsh.log" 2>&1
+  -setnumber depth "$depth" "$case/channel_3d.geo" -o "$case/channel_3d.msh" > "$case/gmsh.log" 2>&1 \
+  || { echo "openfoam_cylinder.sh: gmsh failed (see $case/gmsh.log)" >&2; exit 1; }
 cd "$case"
-gmshToFoam channel_3d.msh > gmshToFoam.log 2>&1
+gmshToFoam channel_3d.msh > gmshToFoam.log 2>&1 \
+  || { echo "openfoam_cylinder.sh: gmshToFoam failed (see $case/gmshToFoam.log)" >&2; exit 1; }
 foamDictionary constant/polyMesh/boundary -entry entry0/frontAndBack/type -set empty > /dev/null
 for patch in walls cylinder; do
   foamDictionary constant/polyMesh/boundary -entry "entry0/$patch/type" -set wall > /dev/null
@@ -71,7 +73,8 @@ rm -f 0/C 0/Cx 0/Cy 0/Cz
 if [[ -n "${MAP_FROM:-}" ]]; then
   cp -r 0 "$start"
   sed -i "s/^startFrom .*/startFrom         startTime;/; s/^startTime .*/startTime         $start;/" system/controlDict
-  mapFields "$source" -sourceTime "$start" -consistent > mapFields.log 2>&1
+  mapFields "$source" -sourceTime "$start" -consistent > mapFields.log 2>&1 \
+    || { echo "openfoam_cylinder.sh: mapFields failed (see $case/mapFields.log)" >&2; exit 1; }
   # The mapped inlet values are interpolated: put the exact profile back.
   foamDictionary "$start/U" -entry boundaryField/inlet/value -set "$(tr '\n' ' ' < 0/inlet_profile)" > /dev/null
 fi
