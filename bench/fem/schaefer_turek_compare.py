@@ -16,6 +16,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from schaefer_turek_2d2 import D, REFERENCE, RHO, U_MEAN, peak  # noqa: E402
+from schaefer_turek_periods import upward_crossings  # noqa: E402
 
 
 def last_period(path, start):
@@ -29,9 +30,7 @@ def last_period(path, start):
                 cd.append(scale * float(row["fx"]))
                 cl.append(scale * float(row["fy"]))
     t, cd, cl = np.array(t), np.array(cd), np.array(cl)
-    middle = 0.5 * (cl.max() + cl.min())
-    up = [t[i - 1] + (t[i] - t[i - 1]) * (middle - cl[i - 1]) / (cl[i] - cl[i - 1])
-          for i in range(1, len(cl)) if cl[i - 1] < middle <= cl[i]]
+    up = upward_crossings(t, cl)
     if len(up) < 2:
         sys.exit(f"{path}: no complete lift period after t = {start}")
     inside = (t >= up[-2]) & (t <= up[-1])

@@ -19,6 +19,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from schaefer_turek_2d2 import D, RHO, U_MEAN, peak  # noqa: E402
 
 
+def upward_crossings(t, cl):
+    """Times where C_L crosses (max + min)/2 upwards, by linear interpolation between samples."""
+    middle = 0.5 * (cl.max() + cl.min())
+    return [t[i - 1] + (t[i] - t[i - 1]) * (middle - cl[i - 1]) / (cl[i] - cl[i - 1])
+            for i in range(1, len(cl)) if cl[i - 1] < middle <= cl[i]]
+
+
 def main():
     parser = argparse.ArgumentParser(description="Per-period forces of a 2D-2 run.")
     parser.add_argument("forces_csv", metavar="FORCES_CSV")
@@ -38,9 +45,7 @@ def main():
     if len(t) < 3:
         sys.exit(f"{args.forces_csv}: fewer than 3 rows for the cylinder"
                  + ("" if args.start is None else f" from t = {args.start}"))
-    middle = 0.5 * (cl.max() + cl.min())
-    crossings = [t[i - 1] + (t[i] - t[i - 1]) * (middle - cl[i - 1]) / (cl[i] - cl[i - 1])
-                 for i in range(1, len(cl)) if cl[i - 1] < middle <= cl[i]]
+    crossings = upward_crossings(t, cl)
     for a, b in zip(crossings[:-1], crossings[1:]):
         inside = (t >= a) & (t < b)
         high, low = peak(t, cl, inside), cl[inside].min()
