@@ -48,7 +48,7 @@ wall_gap = 0.002
 end = 1e-3
 radius = 1e-4
 density = 2000.0
-velocity = [0.0, 0.0, 0.0]
+velocity = "fluid"
 [output]
 counts = 0
 vtp = 0

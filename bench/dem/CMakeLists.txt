@@ -1,6 +1,3 @@
-if(NOT TARGET riley_dem)
-  return()
-endif()
 # 10^5 spheres in a box under gravity, Hertz–Mindlin: wall time per step and contacts per second.
 riley_add_benchmark(bench_dem_settling SOURCES bench_settling.cpp DEPENDS riley_dem
   OpenMP::OpenMP_CXX)

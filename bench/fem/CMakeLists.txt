@@ -1,6 +1,3 @@
-if(NOT TARGET riley_fem)
-  return()
-endif()
 riley_add_benchmark(bench_fluid_kernel SOURCES bench_fluid_kernel.cpp DEPENDS riley_fem)
 riley_add_benchmark(bench_fluid_assembly SOURCES bench_fluid_assembly.cpp DEPENDS riley_fem)
 riley_add_benchmark(bench_fluid_step SOURCES bench_fluid_step.cpp DEPENDS riley_fem)

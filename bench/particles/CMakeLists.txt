@@ -1,6 +1,3 @@
-if(NOT TARGET riley_particles)
-  return()
-endif()
 riley_add_benchmark(bench_mre SOURCES bench_mre.cpp DEPENDS riley_particles riley_flows
   OpenMP::OpenMP_CXX)
 add_executable(bench_mre_cost_vs_time cost_vs_time.cpp)

@@ -1,10 +1,6 @@
-# The `riley` program. Its sources are compiled into the executable (not a library), so every
-# command and runner file in this folder is part of it.
-file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(riley ${app_sources})
-target_link_libraries(riley PRIVATE riley_options riley_io CLI11::CLI11 OpenMP::OpenMP_CXX)
-foreach(module history flows reference particles dem mesh fem recovery coupling validity)
-  if(TARGET riley_${module})
-    target_link_libraries(riley PRIVATE riley_${module})
-  endif()
-endforeach()
+# The `riley` program: the command line only. Its sources are compiled into the executable; the
+# simulation itself is the library riley_sim.
+add_executable(riley main.cpp run_command.cpp extra_commands.cpp check_command.cpp
+                     kernel_fit_command.cpp recover_command.cpp)
+target_link_libraries(riley PRIVATE riley_options riley_sim riley_io riley_history riley_mesh
+                                    riley_recovery riley_validity CLI11::CLI11 OpenMP::OpenMP_CXX)

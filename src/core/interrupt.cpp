@@ -1,7 +1,5 @@
 #include "core/interrupt.hpp"
 
-#include <csignal>
-
 namespace riley::core {
 namespace {
 volatile std::sig_atomic_t received_signal = 0;
@@ -16,16 +14,27 @@ extern "C" void on_signal(int signal_number) {
 }
 }  // namespace
 
-void install_interrupt_handler() {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+InterruptScope::InterruptScope() {
+  clear_interrupt_request();
+  previous_interrupt_ = std::signal(SIGINT, on_signal);
+  previous_terminate_ = std::signal(SIGTERM, on_signal);
+}
+
+InterruptScope::~InterruptScope() {
+  std::signal(SIGINT, previous_interrupt_ == SIG_ERR ? SIG_DFL : previous_interrupt_);
+  std::signal(SIGTERM, previous_terminate_ == SIG_ERR ? SIG_DFL : previous_terminate_);
 }
 
 bool interrupt_requested() {
   return received_signal != 0;
 }
+
 int interrupt_signal() {
   return received_signal;
+}
+
+void clear_interrupt_request() {
+  received_signal = 0;
 }
 
 }  // namespace riley::core

@@ -29,13 +29,26 @@ class Handle {
   herr_t (*close_)(hid_t);
 };
 
+// Objects without modification times: the same records give the same bytes (runs can be
+// compared file by file).
+hid_t untimed(hid_t property_class) {
+  const hid_t properties = H5Pcreate(property_class);
+  if (properties >= 0 && H5Pset_obj_track_times(properties, 0) < 0) {
+    H5Pclose(properties);
+    return -1;
+  }
+  return properties;
+}
+
 void write_dataset(hid_t group, const char* name, hid_t type, const void* data, hsize_t rows,
                    hsize_t columns) {
   const hsize_t dims[2] = {rows, columns};
   Handle space(H5Screate_simple(columns > 1 ? 2 : 1, dims, nullptr), H5Sclose,
                std::string("create the space of ") + name);
-  Handle set(H5Dcreate2(group, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-             H5Dclose, std::string("create ") + name);
+  const Handle properties(untimed(H5P_DATASET_CREATE), H5Pclose, "create untimed datasets");
+  Handle set(
+      H5Dcreate2(group, name, type, space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT),
+      H5Dclose, std::string("create ") + name);
   if (rows > 0 && H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
     throw std::runtime_error(std::string("HDF5: cannot write ") + name);
   }
@@ -108,7 +121,9 @@ void write_impacts_hdf5(const std::filesystem::path& file, const std::vector<Imp
   {
     Handle h5(H5Fcreate(temporary(file).c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
               "create " + temporary(file).string());
-    Handle group(H5Gcreate2(h5.get(), "impacts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+    const Handle group_properties(untimed(H5P_GROUP_CREATE), H5Pclose, "create untimed groups");
+    Handle group(H5Gcreate2(h5.get(), "impacts", H5P_DEFAULT, group_properties.get(), H5P_DEFAULT),
+                 H5Gclose,
                  "create /impacts");
     write_dataset(group.get(), "time", H5T_NATIVE_DOUBLE, time.data(), n, 1);
     write_dataset(group.get(), "particle_id", H5T_NATIVE_INT64, particle.data(), n, 1);
@@ -163,10 +178,13 @@ void write_fluxes_hdf5(const std::filesystem::path& file,
   {
     Handle h5(H5Fcreate(temporary(file).c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
               "create " + temporary(file).string());
-    Handle root(H5Gcreate2(h5.get(), "fluxes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+    const Handle group_properties(untimed(H5P_GROUP_CREATE), H5Pclose, "create untimed groups");
+    Handle root(H5Gcreate2(h5.get(), "fluxes", H5P_DEFAULT, group_properties.get(), H5P_DEFAULT),
+                H5Gclose,
                 "create /fluxes");
     for (const FluxSurface& f : surfaces) {
-      Handle group(H5Gcreate2(root.get(), f.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      Handle group(H5Gcreate2(root.get(), f.name.c_str(), H5P_DEFAULT, group_properties.get(),
+                              H5P_DEFAULT),
                    H5Gclose, "create /fluxes/" + f.name);
       const auto n = static_cast<hsize_t>(f.records.size());
       std::vector<double> time;

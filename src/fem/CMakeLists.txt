@@ -1,8 +1,5 @@
 # The fluid solver: P1/P1 VMS-stabilized Navier–Stokes (thesis §4.3, Appendix G), PETSc solves.
 file(GLOB fem_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT fem_sources)
-  return()
-endif()
 
 # PETSc from Debian (libpetsc-real-dev) through pkg-config; its headers include mpi.h.
 find_package(PkgConfig REQUIRED)

@@ -1,6 +1,6 @@
 #pragma once
 // Everything that defines a fluid problem besides the mesh: physics, boundary conditions by
-// boundary name, and the numerical method. Filled from a case file by app/fluid_run.cpp, or
+// boundary name, and the numerical method. Filled from a case file by fem/fluid_case.cpp, or
 // directly by tests and benchmarks.
 #include <array>
 #include <string>

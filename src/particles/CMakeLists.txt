@@ -1,8 +1,5 @@
 # The particle engine: store, force laws (forces/), the Maxey–Riley integrator.
 file(GLOB particles_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/forces/*.cpp)
-if(NOT particles_sources)
-  return()  # nothing to build yet
-endif()
 riley_add_module(particles SOURCES ${particles_sources}
   DEPENDS riley_core riley_history riley_flows OpenMP::OpenMP_CXX)

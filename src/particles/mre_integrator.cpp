@@ -554,16 +554,28 @@ void MreIntegrator::add_external_to_new_cohorts() {
   }
 }
 
+void MreIntegrator::update_blocks() {
+  if (blocks_for_active_ == active_ && blocks_for_retired_ == retired_) return;
+  // Blocks with a moving particle (retired particles take no time once their whole block is
+  // retired).
+  blocks_.clear();
+  for (auto& c : cohorts_) {
+    if (!c->active) continue;
+    for (std::size_t f = 0; f < c->count; f += kBlock) {
+      const std::size_t n = std::min(kBlock, c->count - f);
+      bool any_moving = false;
+      for (std::size_t p = c->first + f; p < c->first + f + n && !any_moving; ++p) {
+        any_moving = store_.moving(p);
+      }
+      if (any_moving) blocks_.push_back({c.get(), f, n});
+    }
+  }
+  blocks_for_active_ = active_;
+  blocks_for_retired_ = retired_;
+}
+
 void MreIntegrator::run(double end_time, const StepObserver& after_step) {
   prepare();
-  struct BlockRef {
-    Cohort* cohort;
-    std::size_t first;
-    std::size_t count;
-  };
-  std::vector<BlockRef> blocks;
-  std::size_t blocks_for_active = static_cast<std::size_t>(-1);
-  std::size_t blocks_for_retired = static_cast<std::size_t>(-1);
   bool stop = false;
   std::exception_ptr failure;
   double t_new = 0;
@@ -572,10 +584,14 @@ void MreIntegrator::run(double end_time, const StepObserver& after_step) {
   // A thread needs a few blocks of work per step to pay for the barriers between steps.
   const int total_blocks = static_cast<int>((store_.size() + kBlock - 1) / kBlock);
   const int threads = std::clamp(total_blocks / 4, 1, omp_get_max_threads());
+  if (scratch_.size() < static_cast<std::size_t>(threads)) scratch_.resize(threads);
 
 #pragma omp parallel num_threads(threads)
   {
-    auto scratch = std::make_unique<Scratch>();
+    // Each thread makes its own work space on first use (first touch: in its memory).
+    std::unique_ptr<Scratch>& own = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+    if (!own) own = std::make_unique<Scratch>();
+    Scratch* scratch = own.get();
     while (true) {
 #pragma omp single
       {
@@ -585,24 +601,7 @@ void MreIntegrator::run(double end_time, const StepObserver& after_step) {
             const std::size_t before = active_;
             activate_due_cohorts();
             if (external && active_ != before) add_external_to_new_cohorts();
-            if (blocks_for_active != active_ || blocks_for_retired != retired_) {
-              // Blocks with a moving particle (retired particles take no time once their
-              // whole block is retired).
-              blocks.clear();
-              for (auto& c : cohorts_) {
-                if (!c->active) continue;
-                for (std::size_t f = 0; f < c->count; f += kBlock) {
-                  const std::size_t n = std::min(kBlock, c->count - f);
-                  bool any_moving = false;
-                  for (std::size_t p = c->first + f; p < c->first + f + n && !any_moving; ++p) {
-                    any_moving = store_.moving(p);
-                  }
-                  if (any_moving) blocks.push_back({c.get(), f, n});
-                }
-              }
-              blocks_for_active = active_;
-              blocks_for_retired = retired_;
-            }
+            update_blocks();
             for (auto& c : cohorts_) {
               if (c->active && c->history) c->history->advance();
             }
@@ -614,6 +613,7 @@ void MreIntegrator::run(double end_time, const StepObserver& after_step) {
         }
       }
       if (stop) break;
+      const std::vector<BlockRef>& blocks = blocks_;
       if (!external) {
         // One pass per block: everything of the step while the block is in cache.
 #pragma omp for schedule(static)

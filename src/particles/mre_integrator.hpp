@@ -118,6 +118,16 @@ class MreIntegrator {
   void add_external_to_new_cohorts();
   void sample_flow(std::size_t first_particle, std::size_t count, double t, Scratch& scratch);
 
+  // The blocks of particles integrated (those with a moving particle), rebuilt when particles
+  // are released or retired, and each thread's work space: kept between run() calls, so that a
+  // run advanced one step per call (the simulation loop) costs what one long call does.
+  struct BlockRef {
+    Cohort* cohort;
+    std::size_t first;
+    std::size_t count;
+  };
+  void update_blocks();
+
   const flows::FlowField& flow_;
   MreModel model_;
   double dt_;
@@ -129,6 +139,10 @@ class MreIntegrator {
   std::size_t active_ = 0;
   std::size_t retired_ = 0;
   ExternalForces* external_ = nullptr;
+  std::vector<BlockRef> blocks_;
+  std::size_t blocks_for_active_ = static_cast<std::size_t>(-1);
+  std::size_t blocks_for_retired_ = static_cast<std::size_t>(-1);
+  std::vector<std::unique_ptr<Scratch>> scratch_;  // per thread
 };
 
 }  // namespace riley::particles

@@ -1,6 +1,3 @@
 # Closed-form and reference solutions used by tests, benchmarks and verification commands.
 file(GLOB reference_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT reference_sources)
-  return()  # nothing to build yet
-endif()
 riley_add_module(reference SOURCES ${reference_sources} DEPENDS riley_core)

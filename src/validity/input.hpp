@@ -1,7 +1,7 @@
 #pragma once
 // What the applicability report (thesis Chapter 2) needs to know about a case: the particles,
 // the fluid, the flow's characteristic scales and which forces the simulation includes. A plain
-// struct in SI units; `riley check` fills it from a case file (src/app/check_command.cpp).
+// struct in SI units; `riley check` fills it from a case file (src/sim/cases/validity_case.cpp).
 #include <optional>
 #include <string>
 

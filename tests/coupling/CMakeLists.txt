@@ -1,15 +1,12 @@
-if(NOT TARGET riley_coupling)
-  return()
-endif()
 riley_add_test(test_coupling_units SOURCES test_mesh_flow.cpp
   DEPENDS riley_coupling LABELS unit)
 riley_add_test(test_coupling_verification SOURCES test_tracking_convergence.cpp
   DEPENDS riley_coupling LABELS verification)
 riley_add_test(test_coupling_fates SOURCES test_fates_injection.cpp
   DEPENDS riley_coupling LABELS unit verification)
-# `riley run` with [simulation] type = "frozen_flow" (src/app/frozen_flow_run.cpp), end to end.
+# `riley run` with [simulation] type = "frozen_flow" (src/sim/run_types/frozen_flow_run.cpp), end to end.
 riley_add_cli_test(test_frozen_flow_cli SOURCES test_frozen_flow_cli.cpp
   DEPENDS riley_io riley_mesh LABELS unit verification)
-# `riley run` with [simulation] type = "coupled" (src/app/coupled_run.cpp), end to end.
+# `riley run` with [simulation] type = "coupled" (src/sim/run_types/coupled_run.cpp), end to end.
 riley_add_cli_test(test_coupled_cli SOURCES test_coupled_cli.cpp
   DEPENDS riley_io riley_mesh LABELS unit verification)

@@ -1,4 +1,4 @@
-// End-to-end tests of `riley run` with [simulation] type = "coupled" (src/app/coupled_run.cpp):
+// End-to-end tests of `riley run` with [simulation] type = "coupled" (src/sim/run_types/coupled_run.cpp):
 // the fluid solved in time and particles carried by it, one-way.
 //
 // Verification: a box whose six faces move with the velocity u = (U sin ωt, 0, 0). The discrete

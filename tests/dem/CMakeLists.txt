@@ -1,6 +1,3 @@
-if(NOT TARGET riley_dem)
-  return()
-endif()
 riley_add_test(test_dem_laws SOURCES test_restitution_damping.cpp
   DEPENDS riley_dem LABELS unit verification)
 riley_add_test(test_dem_impacts SOURCES test_normal_impact.cpp test_oblique_impact.cpp

@@ -1,4 +1,4 @@
-// End-to-end tests of `riley run` on a [simulation] type = "dem" case (src/app/dem_run.cpp):
+// End-to-end tests of `riley run` on a [simulation] type = "dem" case (src/sim/run_types/dem_run.cpp):
 // examples/dem/restitution.toml drops one sphere on a plane and the restitution measured from
 // its trajectories.csv is the set one; bad input (an initial overlap, a time step above the
 // Hertz limit) is refused with the key and the numbers, before any output is written.

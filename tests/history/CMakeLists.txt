@@ -1,8 +1,5 @@
 # Tests of the history module: unit tests (weights, bookkeeping, tables, kernel errors) and
 # verification tests (closed-form sine convolution, convergence orders, window + tail).
-if(NOT TARGET riley_history)
-  return()
-endif()
 riley_add_test(test_history_unit
   SOURCES test_window_weights.cpp test_exponential_weights.cpp test_quadrature_clock.cpp
     test_kernel_table.cpp test_kernel_error.cpp test_history_integral.cpp

@@ -1,5 +1,2 @@
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT test_sources OR NOT TARGET riley_reference)
-  return()
-endif()
 riley_add_test(test_reference SOURCES ${test_sources} DEPENDS riley_reference LABELS verification)

@@ -10,11 +10,18 @@
 #include <string>
 
 #include "app/check_command.hpp"
+#include "sim/cases/validity_case.hpp"
 #include "core/error.hpp"
 #include "io/case_file.hpp"
 
 namespace riley::app {
 namespace {
+
+using sim::assess_particle_case;
+using sim::ParticleCase;
+using sim::read_particle_case;
+using sim::read_validity_hints;
+using sim::ValidityHints;
 
 std::filesystem::path source_dir() {
   const char* dir = std::getenv("RILEY_SOURCE_DIR");

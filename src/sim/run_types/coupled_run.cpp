@@ -1,0 +1,156 @@
+// [simulation] type = "coupled": the fluid solved in time and the particles carried by it,
+// one-way (thesis Algorithm 5, §4.5, "updated fluid" strategy of §4.5.2). Each loop step is a
+// fluid step:
+//   fluid      FluidStage: the fluid solver advances tⁿ⁻¹ → tⁿ (Bossak, Picard);
+//   recovery   FlowRecoveryStage: the nodal derivatives of uⁿ (flow.recovery) and ∂u/∂t by the
+//              second-order backward difference (coupling::VelocityRate): the flow between the
+//              states at tⁿ⁻¹ and tⁿ (coupling::MeshFlow);
+//   particles  TrackedParticles: particles.substeps particle steps to tⁿ, with DEM contacts if
+//              [dem] is given;
+//   outputs    FluidOutputs, TrackingOutputs and, with [dem], DemRecords.
+// The particles do not act on the fluid (α_f ≡ 1, no force back: one-way coupling).
+// Every key is documented in docs/case-reference/coupling.md.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "core/log.hpp"
+#include "coupling/mesh_boundaries.hpp"
+#include "coupling/mesh_flow.hpp"
+#include "coupling/particle_tracker.hpp"
+#include "fem/fluid_case.hpp"
+#include "fem/fluid_solver.hpp"
+#include "sim/cases/mesh_flow_case.hpp"
+#include "sim/cases/particle_case.hpp"
+#include "sim/cases/tracking_case.hpp"
+#include "sim/outputs/dem_records.hpp"
+#include "sim/outputs/fluid_outputs.hpp"
+#include "sim/outputs/tracking_outputs.hpp"
+#include "sim/run_type_registry.hpp"
+#include "sim/stages/flow_recovery_stage.hpp"
+#include "sim/stages/fluid_stage.hpp"
+#include "sim/stages/particle_stages.hpp"
+
+namespace riley::sim {
+
+namespace {
+
+// The case checks that only a coupled run has: a transient Newtonian fluid whose time span is a
+// whole number of fluid steps.
+void check_coupled_fluid(io::CaseFile& c, const fem::FluidCase& fc) {
+  if (fc.settings.steady) {
+    c.fail("fluid.solver.steady",
+           "a coupled run advances the fluid in time; for particles in a steady flow solve it "
+           "with type = \"fluid\" and track them through the stored solution with type = "
+           "\"frozen_flow\"");
+  }
+  if (fc.settings.rheology.model != fem::RheologyModel::newtonian) {
+    c.fail("fluid.rheology",
+           "the particle forces (Maxey–Riley, thesis Ch. 3) are those of a Newtonian fluid: a "
+           "coupled run needs rheology = \"newtonian\"");
+  }
+  const double steps = (fc.end_time - fc.start_time) / fc.time_step;
+  if (std::abs(steps - std::round(steps)) > 1e-6) {
+    c.fail("time.step",
+           fmt::format("time.end − time.start = {} s is not a whole number of fluid steps of {} s "
+                       "({:.6g}): the particles substep each fluid step, so every step must have "
+                       "the same length",
+                       fc.end_time - fc.start_time, fc.time_step, steps));
+  }
+}
+
+std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) {
+  // The fluid: every key of a fluid case (docs/case-reference/fluid.md).
+  auto fluid_case = std::make_unique<fem::FluidCase>(fem::read_fluid_case(c));
+  check_coupled_fluid(c, *fluid_case);
+  const long substeps = c.integer("particles.substeps", 1, 1, 1'000'000);
+  const double fluid_step = fluid_case->time_step;
+  const double particle_step = fluid_step / static_cast<double>(substeps);
+
+  // The particles: the forces of a particle case, in the fluid of [fluid].
+  particles::MreModel model;
+  model.fluid.density = fluid_case->settings.rheology.density;
+  model.fluid.kinematic_viscosity = fluid_case->settings.rheology.viscosity;
+  model.forces = read_forces(c);
+  model.history = read_history(c, particle_step);
+  const bool contact_walls = read_contact_walls(c);
+
+  auto run = std::make_unique<Simulation>(
+      TimeLine{fluid_case->start_time, fluid_case->end_time, fluid_step, fluid_case->step_count},
+      context);
+  Simulation& sim = *run;
+  const fem::FluidCase& fc = sim.keep(std::move(fluid_case));
+  // Everything that can be wrong with the input is checked before any output is written.
+  const mesh::Mesh& mesh =
+      sim.keep(std::make_unique<mesh::Mesh>(fem::read_case_mesh(c, fc.mesh_file, fc.mesh_options)));
+  if (mesh.dimension != 3) {
+    c.fail("mesh.file", "a coupled run needs a 3D mesh of tetrahedra (particles move in 3D)");
+  }
+  auto recovery = read_recovery(c, mesh);
+  const std::vector<fem::BoundaryCondition> conditions = fem::resolve_boundaries(c, fc, mesh);
+  std::vector<LocatedProbe> probes = check_fluid_outputs(c, fc, mesh, conditions);
+  const auto& boundaries = sim.keep(std::make_unique<coupling::MeshBoundaries>(
+      mesh, read_boundary_roles(c, contact_walls)));
+
+  auto& solver = sim.keep(std::make_unique<fem::FluidSolver>(mesh, fc.settings, conditions));
+  solver.set_time(fc.start_time);
+  fem::set_case_initial_state(c, fc, solver);
+  auto& flow = sim.keep(std::make_unique<coupling::MeshFlow>(mesh));
+  // The flow at the start (recovered from the initial state) before the particles see it.
+  auto recovery_stage = std::make_unique<FlowRecoveryStage>(solver, std::move(recovery),
+                                                            model.forces.faxen, fluid_step, flow);
+
+  // The DEM contacts (if any) outlive the tracker that uses them.
+  std::unique_ptr<DemCase>& dem = sim.keep(std::make_unique<std::unique_ptr<DemCase>>());
+  auto& tracker = sim.keep(std::make_unique<coupling::ParticleTracker>(
+      boundaries, flow, model, particle_step, fc.start_time));
+  dem = add_tracked_particles(c, tracker, boundaries, model, fc.start_time, fc.end_time,
+                              particle_step, contact_walls, "coupled",
+                              {"particles.substeps", "raise particles.substeps"});
+  const TrackingOutputSettings tracking{c.integer("output.counts", 10, 0, 1'000'000'000),
+                                        c.integer("output.vtp", 100, 0, 1'000'000'000)};
+  c.reject_unknown_keys();
+  tracker.prepare();
+  if (dem) check_dem_start(*dem, tracker.integrator(), c, particle_step, "particles.substeps");
+
+  core::info(
+      "riley: coupled run on {} ({} nodes, {} tetrahedra), {} unknowns; {} fluid steps of {} s, "
+      "{} particle steps each; {} particles; {}",
+      fc.mesh_file.filename().string(), mesh.node_count(), mesh.element_count(),
+      solver.unknown_count(), fc.step_count, fluid_step, substeps, tracker.planned_count(),
+      solver.linear_solver_description());
+
+  auto& fluid = sim.add<FluidStage>(Slot::fluid, solver, fc, FluidSteps::all_equal,
+                                   context.output_directory);
+  recovery_stage->set_tracker(tracker);
+  sim.add_stage(Slot::recovery, std::move(recovery_stage));
+  auto& particles = sim.add<TrackedParticles>(Slot::particles, tracker);
+  sim.write_resolved_case(c);
+  sim.add<FluidOutputs>(Slot::outputs, context.output_directory, fc, std::move(probes), fluid);
+  sim.add<TrackingOutputs>(Slot::outputs, context.output_directory, tracking, particles);
+  if (dem) sim.add<DemRecords>(Slot::outputs, context.output_directory, *dem, particles);
+  sim.set_summary([&solver, &tracker, &particles](const RunReport& r) {
+    const core::PhaseTimers& phases = *r.phases;
+    const double particle_seconds = phases.seconds("particles");
+    return std::vector<std::string>{
+        fmt::format("riley: {} at t = {} s in {:.3g} s wall (fluid {:.3g} s, recovery {:.3g} s, "
+                    "particles {:.3g} s: {:.3g} particle-steps/s)",
+                    r.interrupted ? "interrupted" : "done", solver.time(), r.total_seconds,
+                    phases.seconds("fluid"), phases.seconds("recovery"), particle_seconds,
+                    particle_seconds > 0 ? particles.particle_steps() / particle_seconds : 0.0),
+        "riley: " + fates_summary(tracker.counts())};
+  });
+  return run;
+}
+
+}  // namespace
+
+const RunType& coupled_run_type() {
+  static const RunType type{"coupled",
+                            "the fluid solved in time with the particles carried by it, one-way "
+                            "(thesis Algorithm 5)",
+                            compose};
+  return type;
+}
+
+}  // namespace riley::sim
