@@ -1,7 +1,8 @@
-// Commands other than `run`: check, recover, kernel-fit.
+// Commands other than `run`: check, keys, recover, kernel-fit.
 #include "app/check_command.hpp"
 #include "app/commands.hpp"
 #include "app/kernel_fit_command.hpp"
+#include "app/keys_command.hpp"
 #include "app/recover_command.hpp"
 
 namespace riley::app {
@@ -9,6 +10,8 @@ namespace riley::app {
 namespace {
 CheckOptions check_options;
 CLI::App* check_command = nullptr;
+KeysOptions keys_options;
+CLI::App* keys_command = nullptr;
 RecoverOptions recover_options;
 CLI::App* recover_command = nullptr;
 CLI::App* kernel_fit_command = nullptr;
@@ -16,6 +19,7 @@ CLI::App* kernel_fit_command = nullptr;
 
 void register_extra_commands(CLI::App& cli) {
   check_command = add_check_subcommand(cli, check_options);
+  keys_command = add_keys_subcommand(cli, keys_options);
   recover_command = cli.add_subcommand(
       "recover", "Recover derivatives of an analytic field on a mesh (thesis §4.4) into a .vtu");
   recover_command->add_option("mesh", recover_options.mesh_file, "gmsh mesh (.msh 4.1)")
@@ -34,6 +38,7 @@ void register_extra_commands(CLI::App& cli) {
 int run_extra_command(CLI::App& cli) {
   (void)cli;
   if (check_command->parsed()) return run_check_command(check_options);
+  if (keys_command->parsed()) return run_keys_command(keys_options);
   if (recover_command->parsed()) return run_recover_command(recover_options);
   if (kernel_fit_command->parsed()) return run_kernel_fit_subcommand();
   return 0;

@@ -1,3 +1,3 @@
 riley_add_module(core
-  SOURCES log.cpp progress.cpp interrupt.cpp
+  SOURCES log.cpp progress.cpp interrupt.cpp case_keys.cpp
   DEPENDS fmt::fmt Eigen3::Eigen)

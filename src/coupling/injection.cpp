@@ -16,22 +16,6 @@ namespace riley::coupling {
 
 using mesh::Index;
 
-std::string_view to_string(InjectionPattern pattern) {
-  return pattern == InjectionPattern::grid ? "grid" : "random";
-}
-
-std::string_view to_string(SizeDistribution distribution) {
-  switch (distribution) {
-    case SizeDistribution::constant:
-      return "constant";
-    case SizeDistribution::uniform:
-      return "uniform";
-    case SizeDistribution::lognormal:
-      return "lognormal";
-  }
-  return "?";
-}
-
 namespace {
 
 // The faces of the inlet, its rim (edges used by one face only), its area-weighted normal.

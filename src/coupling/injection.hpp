@@ -13,6 +13,7 @@
 // so that the sphere starts inside. Radii are constant or drawn per particle from a size
 // distribution; the initial velocity is the fluid's (default) or given.
 // Each injection time is one particles::Release (one cohort of the integrator).
+#include "core/named_choice.hpp"
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,8 +31,16 @@ enum class SizeDistribution {
   lognormal  // ln a normal: median `radius`, geometric standard deviation `geometric_std` (> 1)
 };
 
-std::string_view to_string(InjectionPattern pattern);
-std::string_view to_string(SizeDistribution distribution);
+inline constexpr core::NamedChoices<InjectionPattern, 2> injection_patterns{
+    "injection pattern", {"grid", "random"}};
+inline constexpr core::NamedChoices<SizeDistribution, 3> size_distributions{
+    "size distribution", {"constant", "uniform", "lognormal"}};
+inline std::string_view to_string(InjectionPattern pattern) {
+  return injection_patterns.name(pattern);
+}
+inline std::string_view to_string(SizeDistribution distribution) {
+  return size_distributions.name(distribution);
+}
 
 struct SizeSpec {
   SizeDistribution distribution = SizeDistribution::constant;

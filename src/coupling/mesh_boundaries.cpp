@@ -13,22 +13,6 @@ namespace riley::coupling {
 
 using mesh::Index;
 
-std::string_view to_string(BoundaryRole role) {
-  switch (role) {
-    case BoundaryRole::inlet:
-      return "inlet";
-    case BoundaryRole::outlet:
-      return "outlet";
-    case BoundaryRole::wall:
-      return "wall";
-  }
-  return "?";
-}
-
-std::string_view to_string(WallInteraction interaction) {
-  return interaction == WallInteraction::contact ? "contact" : "deposit";
-}
-
 MeshBoundaries::MeshBoundaries(const mesh::Mesh& mesh, std::vector<BoundarySpec> specs)
     : mesh_(mesh), specs_(std::move(specs)) {
   std::vector<std::string> known;

@@ -10,6 +10,7 @@
 // should never reach the wall; if it does, it is deposited and counted as a penetration) or
 // capture them when their centre reaches the wall (WallInteraction::deposit: the "stick"
 // condition of Lagrangian tracking codes).
+#include "core/named_choice.hpp"
 #include <span>
 #include <string>
 #include <string_view>
@@ -23,8 +24,16 @@ namespace riley::coupling {
 enum class BoundaryRole { inlet, outlet, wall };
 enum class WallInteraction { contact, deposit };
 
-std::string_view to_string(BoundaryRole role);
-std::string_view to_string(WallInteraction interaction);
+inline constexpr core::NamedChoices<BoundaryRole, 3> boundary_roles{"boundary role",
+                                                                   {"inlet", "outlet", "wall"}};
+inline constexpr core::NamedChoices<WallInteraction, 2> wall_interactions{
+    "wall interaction", {"contact", "deposit"}};
+inline std::string_view to_string(BoundaryRole role) {
+  return boundary_roles.name(role);
+}
+inline std::string_view to_string(WallInteraction interaction) {
+  return wall_interactions.name(interaction);
+}
 
 struct BoundarySpec {
   std::string name;  // the mesh's physical group of faces

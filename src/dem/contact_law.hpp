@@ -1,6 +1,8 @@
 #pragma once
-// Contact laws by name: the force and torque between two touching spheres, or a sphere and a
-// wall, from the overlap, the relative velocity at the contact point and the tangential history.
+// The contact force and torque between two touching spheres, or a sphere and a wall, from the
+// overlap, the relative velocity at the contact point and the tangential history. The contact
+// laws (the elastic normal force and the spring stiffnesses) are registered by name in
+// dem/contact_laws/contact_law_registry.hpp:
 //
 // "hertz_mindlin" (thesis §A.1.1; Thornton, Cummins & Cleary 2013):
 //   normal     F_n = max(0, (4/3) E* √R* δ^{3/2} + γ_n √(m* k_n) δ̇),  k_n = 2 E* a,  a = √(R* δ)
@@ -26,20 +28,15 @@
 #include <string_view>
 
 #include "core/vec.hpp"
+#include "dem/contact_laws/contact_law_registry.hpp"
 #include "dem/materials.hpp"
 #include "dem/restitution_damping.hpp"
 
 namespace riley::dem {
 
-enum class ContactLaw { hertz_mindlin, linear };
-inline constexpr std::array<std::string_view, 2> contact_law_names{"hertz_mindlin", "linear"};
-std::string_view contact_law_name(ContactLaw law);
-// Throws core::InputError listing the names for an unknown one.
-ContactLaw contact_law_from_name(std::string_view name);
-
 // Everything a contact between two materials needs, computed once per material pair.
 struct PairCoefficients {
-  ContactLaw law = ContactLaw::hertz_mindlin;
+  ContactLaw law;  // the first of ContactLaws: Hertz–Mindlin
   double effective_modulus = 0;        // E* (Pa)            [hertz_mindlin]
   double effective_shear_modulus = 0;  // G* (Pa)            [hertz_mindlin]
   double normal_stiffness = 0;         // k_n (N/m)          [linear]
@@ -54,13 +51,6 @@ struct PairCoefficients {
   double restitution = 1;       // e (for reports)
 };
 
-// Settings of a contact law that are not material properties.
-struct ContactSettings {
-  ContactLaw law = ContactLaw::hertz_mindlin;
-  bool tangential_damping = true;  // γ_t = γ_n (Tsuji et al. 1992); false: γ_t = 0
-  double normal_stiffness = 1e5;   // k_n of the linear law (N/m)
-  double tangential_stiffness_ratio = 2.0 / 7.0;  // κ = k_t/k_n of the linear law
-};
 
 PairCoefficients pair_coefficients(const ContactSettings& settings, const Material& a,
                                    const Material& b, const PairProperties& pair);
@@ -105,17 +95,11 @@ struct ContactHistory {
   Vec3& history = state.displacement;
   const Vec3& n = k.normal;
   const double approach = k.relative_velocity.dot(n);  // δ̇ > 0 while approaching
-  double elastic, normal_stiffness, tangential_stiffness;
-  if (c.law == ContactLaw::hertz_mindlin) {
-    const double a = std::sqrt(k.effective_radius * k.overlap);  // contact radius
-    elastic = 4.0 / 3.0 * c.effective_modulus * a * k.overlap;
-    normal_stiffness = 2.0 * c.effective_modulus * a;
-    tangential_stiffness = 8.0 * c.effective_shear_modulus * a;
-  } else {
-    elastic = c.normal_stiffness * k.overlap;
-    normal_stiffness = c.normal_stiffness;
-    tangential_stiffness = c.tangential_stiffness;
-  }
+  const ContactStiffness stiffness = c.law.visit(
+      [&](auto law) { return decltype(law)::stiffness(c, k.effective_radius, k.overlap); });
+  const double elastic = stiffness.elastic_force;
+  const double normal_stiffness = stiffness.normal;
+  const double tangential_stiffness = stiffness.tangential;
   const double root_mass_stiffness = std::sqrt(k.effective_mass * normal_stiffness);
   const double normal_eta = c.normal_damping * root_mass_stiffness;
   const double normal_force = std::max(0.0, elastic + normal_eta * approach);
@@ -157,7 +141,7 @@ struct ContactHistory {
       rolling = -(c.rolling_friction * k.effective_radius * normal_force / spin) * k.relative_spin;
     }
   }
-  const double energy = (c.law == ContactLaw::hertz_mindlin ? 0.4 : 0.5) * elastic * k.overlap +
+  const double energy = stiffness.elastic_energy_factor * elastic * k.overlap +
                         0.5 * tangential_stiffness * history.squaredNorm();
   return {-normal_force * n + tangential_force,
           tangential_force,

@@ -689,10 +689,9 @@ double ContactModel::shortest_contact_duration(const particles::ParticleStore& s
   }
   double shortest = std::numeric_limits<double>::infinity();
   auto consider = [&](const PairCoefficients& c, double radius, double mass) {
-    const double tc =
-        c.law == ContactLaw::hertz_mindlin
-            ? hertz_impact(c.effective_modulus, radius, mass, max_speed).contact_duration
-            : linear_contact_duration(c.normal_stiffness, mass, c.normal_damping);
+    const double tc = c.law.visit([&](auto law) {
+      return decltype(law)::contact_duration(c, radius, mass, max_speed);
+    });
     shortest = std::min(shortest, tc);
   };
   for (int i = 0; i < nm; ++i) {

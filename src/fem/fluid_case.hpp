@@ -58,6 +58,13 @@ struct FluidCase {
 
 FluidCase read_fluid_case(io::CaseFile& c);
 
+// The declared keys (docs/case-reference/fluid.md, `riley keys`).
+const core::FileKey& mesh_file_key();  // also the mesh of frozen_flow runs
+const core::KeyGroup& fluid_key_group();
+const core::KeyGroup& fluid_solver_key_group();
+const core::KeyGroup& fluid_boundary_key_group();
+const core::KeyGroup& fluid_output_key_group();
+
 class FluidSolver;
 // Sets the solver's initial state from the case: the expressions of [fluid.initial], or the
 // fields file (errors name the key fluid.initial.fields and the file), and logs where it came

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/named_choice.hpp"
 #include "fem/bossak.hpp"
 #include "fem/expression.hpp"
 #include "fem/l2_projection.hpp"
@@ -37,7 +38,11 @@ enum class BoundaryType {
   do_nothing
 };
 
-std::string_view to_string(BoundaryType type);
+inline constexpr core::NamedChoices<BoundaryType, 6> boundary_types{
+    "boundary type", {"velocity", "no_slip", "outflow", "traction", "slip", "do_nothing"}};
+inline std::string_view to_string(BoundaryType type) {
+  return boundary_types.name(type);
+}
 // The choices of `type` for the error messages: "no_slip", "velocity", ... or "do_nothing".
 std::string boundary_type_choices();
 

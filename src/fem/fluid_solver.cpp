@@ -16,24 +16,6 @@
 
 namespace riley::fem {
 
-std::string_view to_string(BoundaryType type) {
-  switch (type) {
-    case BoundaryType::velocity:
-      return "velocity";
-    case BoundaryType::no_slip:
-      return "no_slip";
-    case BoundaryType::outflow:
-      return "outflow";
-    case BoundaryType::traction:
-      return "traction";
-    case BoundaryType::slip:
-      return "slip";
-    case BoundaryType::do_nothing:
-      return "do_nothing";
-  }
-  return "?";
-}
-
 std::string boundary_type_choices() {
   constexpr BoundaryType kTypes[] = {BoundaryType::no_slip, BoundaryType::velocity,
                                      BoundaryType::outflow, BoundaryType::traction,

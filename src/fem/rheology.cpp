@@ -5,18 +5,6 @@
 
 namespace riley::fem {
 
-std::string_view to_string(RheologyModel model) {
-  switch (model) {
-    case RheologyModel::newtonian:
-      return "newtonian";
-    case RheologyModel::power_law:
-      return "power_law";
-    case RheologyModel::herschel_bulkley:
-      return "herschel_bulkley";
-  }
-  return "?";
-}
-
 double Rheology::kinematic_viscosity(double rate) const {
   if (model == RheologyModel::newtonian) return viscosity;
   // Eq. (4.106): the regularized branch below γ̇₀ is the value at γ̇₀.

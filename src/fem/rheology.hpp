@@ -7,6 +7,7 @@
 // regularized as in Eq. (4.106): below the shear rate γ̇₀ the viscosity is the constant
 // μ₀ = μ_eff(γ̇₀) (continuity at γ̇₀), which keeps μ_eff finite where the fluid is at rest.
 // The solver works with kinematic quantities: ν_eff = μ_eff/ρ.
+#include "core/named_choice.hpp"
 #include <string_view>
 
 #include "core/vec.hpp"
@@ -15,7 +16,11 @@ namespace riley::fem {
 
 enum class RheologyModel { newtonian, power_law, herschel_bulkley };
 
-std::string_view to_string(RheologyModel model);
+inline constexpr core::NamedChoices<RheologyModel, 3> rheology_models{
+    "rheology", {"newtonian", "power_law", "herschel_bulkley"}};
+inline std::string_view to_string(RheologyModel model) {
+  return rheology_models.name(model);
+}
 
 struct Rheology {
   RheologyModel model = RheologyModel::newtonian;

@@ -95,4 +95,33 @@ FlowScales AbcFlow::scales() const {
   return {velocity, length, length / velocity};
 }
 
+namespace {
+const AbcFlowParameters kDefaults{};
+const core::NumberKey a_key{"fluid.flow.a", kDefaults.a, core::NumberRule::any(), "m/s",
+                            "(abc) A of the Arnold–Beltrami–Childress flow"};
+const core::NumberKey b_key{"fluid.flow.b", kDefaults.b, core::NumberRule::any(), "m/s", "(abc) B"};
+const core::NumberKey c_key{"fluid.flow.c", kDefaults.c, core::NumberRule::any(), "m/s", "(abc) C"};
+const core::NumberKey wavenumber_key{"fluid.flow.wavenumber", kDefaults.wavenumber,
+                                     core::NumberRule::positive(), "1/m",
+                                     "(abc) k; periodic box of side 2π/k"};
+const core::FlagKey decaying_key{
+    "fluid.flow.decaying", kDefaults.decaying,
+    "(abc) multiply by e^{−νk²t} (then an exact Navier–Stokes solution)"};
+}  // namespace
+
+std::vector<core::KeySpec> AbcFlowParameters::keys() {
+  return {a_key.spec(), b_key.spec(), c_key.spec(), wavenumber_key.spec(), decaying_key.spec()};
+}
+
+AbcFlowParameters AbcFlowParameters::read(core::CaseReader& c, const FlowContext& context) {
+  AbcFlowParameters p;
+  p.a = c.get(a_key);
+  p.b = c.get(b_key);
+  p.c = c.get(c_key);
+  p.wavenumber = c.get(wavenumber_key);
+  p.decaying = c.get(decaying_key);
+  p.kinematic_viscosity = context.kinematic_viscosity;
+  return p;
+}
+
 }  // namespace riley::flows

@@ -47,4 +47,33 @@ FlowScales CellularFlow::scales() const {
   return {parameters_.velocity, parameters_.length, parameters_.length / parameters_.velocity};
 }
 
+namespace {
+const CellularFlowParameters kDefaults{};
+const core::NumberKey velocity_key{"fluid.flow.velocity_scale", kDefaults.velocity,
+                                   core::NumberRule::positive(), "m/s",
+                                   "(cellular) U of thesis Eq. (3.73)"};
+const core::NumberKey length_key{
+    "fluid.flow.length_scale", kDefaults.length, core::NumberRule::positive(), "m",
+    "(cellular) L; vortices of side πL, periodic box [0, 2πL)²"};
+const core::NumberKey amplitude_key{
+    "fluid.flow.amplitude", kDefaults.modulation_amplitude, core::NumberRule::any(), "",
+    "(cellular) k: u = U(1 + k sin(ω U t/L))(sin(x/L)cos(y/L), −cos(x/L)sin(y/L), 0)"};
+const core::NumberKey frequency_key{"fluid.flow.frequency", kDefaults.modulation_frequency,
+                                    core::NumberRule::non_negative(), "",
+                                    "(cellular) ω, in units of U/L"};
+}  // namespace
+
+std::vector<core::KeySpec> CellularFlowParameters::keys() {
+  return {velocity_key.spec(), length_key.spec(), amplitude_key.spec(), frequency_key.spec()};
+}
+
+CellularFlowParameters CellularFlowParameters::read(core::CaseReader& c, const FlowContext&) {
+  CellularFlowParameters p;
+  p.velocity = c.get(velocity_key);
+  p.length = c.get(length_key);
+  p.modulation_amplitude = c.get(amplitude_key);
+  p.modulation_frequency = c.get(frequency_key);
+  return p;
+}
+
 }  // namespace riley::flows

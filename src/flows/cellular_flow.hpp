@@ -10,6 +10,11 @@
 // al. (2013), and is divergence-free. Vortices of side πL alternate in sense; the doubly periodic
 // box of four vortices has side 2πL (origin 0). Gravity, in the benchmark, points along −y.
 // This flow is not a Navier–Stokes solution (it needs a body force); it is kinematic.
+#include <vector>
+
+#include "core/case_keys.hpp"
+#include "core/case_reader.hpp"
+#include "flows/flow_info.hpp"
 #include <numbers>
 
 #include "flows/flow_field.hpp"
@@ -17,11 +22,19 @@
 namespace riley::flows {
 
 // Defaults: thesis Table 3.1.
+class CellularFlow;
+
 struct CellularFlowParameters {
+  static constexpr FlowInfo info{"cellular",
+                                "the time-modulated cellular flow of thesis Eq. (3.73): vortices of side πL in a periodic box of side 2πL"};
+  using Flow = CellularFlow;
+
   double velocity = 0.3;                           // U (m/s)
   double length = 0.1;                             // L (m)
   double modulation_amplitude = 2.72;              // k (-)
   double modulation_frequency = std::numbers::pi;  // ω (-): angular frequency in units of U/L
+  static std::vector<core::KeySpec> keys();  // its [fluid.flow] keys
+  static CellularFlowParameters read(core::CaseReader& c, const FlowContext& context);
 };
 
 class CellularFlow final : public FlowField {

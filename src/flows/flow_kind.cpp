@@ -1,66 +1,37 @@
 #include "flows/flow_kind.hpp"
 
-#include "flows/name_table.hpp"
-
 namespace riley::flows {
 
-static_assert(std::variant_size_v<FlowParameters> == flow_kind_names.size());
-
-std::string_view flow_kind_name(FlowKind kind) {
-  return name_of(kind, flow_kind_names);
-}
-
-FlowKind flow_kind_from_name(std::string_view name) {
-  return enum_from_name<FlowKind>(name, flow_kind_names, "flow");
-}
+static_assert(std::variant_size_v<FlowParameters> == AnalyticFlows::size);
 
 FlowKind kind_of(const FlowParameters& parameters) {
-  return static_cast<FlowKind>(parameters.index());
+  return std::visit(
+      [](const auto& p) { return FlowKind::of<std::decay_t<decltype(p)>>(); }, parameters);
 }
 
 FlowParameters default_parameters(FlowKind kind) {
-  switch (kind) {
-    case FlowKind::uniform:
-      return UniformFlowParameters{};
-    case FlowKind::solid_body_rotation:
-      return SolidBodyRotationParameters{};
-    case FlowKind::cellular:
-      return CellularFlowParameters{};
-    case FlowKind::taylor_green:
-      return TaylorGreenParameters{};
-    case FlowKind::abc:
-      return AbcFlowParameters{};
-    case FlowKind::oscillating:
-      return OscillatingFlowParameters{};
-  }
-  return UniformFlowParameters{};
+  return kind.visit([](auto defaults) -> FlowParameters { return defaults; });
 }
 
-namespace {
-struct FlowMaker {
-  std::unique_ptr<FlowField> operator()(const UniformFlowParameters& p) const {
-    return std::make_unique<UniformFlow>(p);
-  }
-  std::unique_ptr<FlowField> operator()(const SolidBodyRotationParameters& p) const {
-    return std::make_unique<SolidBodyRotation>(p);
-  }
-  std::unique_ptr<FlowField> operator()(const CellularFlowParameters& p) const {
-    return std::make_unique<CellularFlow>(p);
-  }
-  std::unique_ptr<FlowField> operator()(const TaylorGreenParameters& p) const {
-    return std::make_unique<TaylorGreenFlow>(p);
-  }
-  std::unique_ptr<FlowField> operator()(const AbcFlowParameters& p) const {
-    return std::make_unique<AbcFlow>(p);
-  }
-  std::unique_ptr<FlowField> operator()(const OscillatingFlowParameters& p) const {
-    return std::make_unique<OscillatingFlow>(p);
-  }
-};
-}  // namespace
-
 std::unique_ptr<FlowField> make_flow(const FlowParameters& parameters) {
-  return std::visit(FlowMaker{}, parameters);
+  return std::visit(
+      [](const auto& p) -> std::unique_ptr<FlowField> {
+        return std::make_unique<typename std::decay_t<decltype(p)>::Flow>(p);
+      },
+      parameters);
+}
+
+FlowParameters read_flow_parameters(FlowKind kind, core::CaseReader& c,
+                                    const FlowContext& context) {
+  return kind.visit([&](auto model) -> FlowParameters { return decltype(model)::read(c, context); });
+}
+
+std::vector<core::KeySpec> flow_parameter_keys() {
+  std::vector<core::KeySpec> keys;
+  AnalyticFlows::for_each([&](auto model) {
+    for (core::KeySpec& k : decltype(model)::keys()) keys.push_back(std::move(k));
+  });
+  return keys;
 }
 
 }  // namespace riley::flows

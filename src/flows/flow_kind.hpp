@@ -1,14 +1,18 @@
 #pragma once
-// The analytic flows by name (the case file says `flow = "cellular"`) and one constructor for all.
-// The case-file layer fills the parameter struct of the chosen kind and calls make_flow().
-#include <array>
+// The analytic flows by name ([fluid.flow] type = "cellular"): the registry, one line per flow.
+// A flow is registered by its parameter struct (flows/flow_info.hpp says what it declares): its
+// name, doc, [fluid.flow] keys with their defaults, and the FlowField class make_flow() builds.
 #include <memory>
 #include <string_view>
 #include <variant>
+#include <vector>
 
+#include "core/case_reader.hpp"
+#include "core/model_registry.hpp"
 #include "flows/abc_flow.hpp"
 #include "flows/cellular_flow.hpp"
 #include "flows/flow_field.hpp"
+#include "flows/flow_info.hpp"
 #include "flows/oscillating_flow.hpp"
 #include "flows/solid_body_rotation.hpp"
 #include "flows/taylor_green_flow.hpp"
@@ -16,19 +20,33 @@
 
 namespace riley::flows {
 
-enum class FlowKind { uniform, solid_body_rotation, cellular, taylor_green, abc, oscillating };
-inline constexpr std::array<std::string_view, 6> flow_kind_names = {
-    "uniform", "solid_body_rotation", "cellular", "taylor_green", "abc", "oscillating"};
+using AnalyticFlows = core::ModelList<UniformFlowParameters,  // the default
+                                      SolidBodyRotationParameters,
+                                      CellularFlowParameters,
+                                      TaylorGreenParameters,
+                                      AbcFlowParameters,
+                                      OscillatingFlowParameters>;
+using FlowKind = core::ModelId<AnalyticFlows>;
+inline constexpr const auto& flow_kind_names = AnalyticFlows::names;
 
-// Alternatives in the order of FlowKind.
-using FlowParameters =
-    std::variant<UniformFlowParameters, SolidBodyRotationParameters, CellularFlowParameters,
-                 TaylorGreenParameters, AbcFlowParameters, OscillatingFlowParameters>;
+// The parameters of any flow (alternatives in registry order).
+using FlowParameters = AnalyticFlows::apply<std::variant>;
 
-std::string_view flow_kind_name(FlowKind kind);
-FlowKind flow_kind_from_name(std::string_view name);  // InputError listing the names otherwise
+inline std::string_view flow_kind_name(FlowKind kind) {
+  return kind.name();
+}
+// The flow called `name`; core::InputError listing the names otherwise.
+inline FlowKind flow_kind_from_name(std::string_view name) {
+  return FlowKind::named(name, "flow");
+}
 FlowKind kind_of(const FlowParameters& parameters);
 FlowParameters default_parameters(FlowKind kind);
 std::unique_ptr<FlowField> make_flow(const FlowParameters& parameters);
+
+// The [fluid.flow] parameters of `kind` from a case (fluid.flow.type is read by the caller).
+FlowParameters read_flow_parameters(FlowKind kind, core::CaseReader& c,
+                                    const FlowContext& context);
+// Every flow's [fluid.flow] keys, in registry order.
+std::vector<core::KeySpec> flow_parameter_keys();
 
 }  // namespace riley::flows

@@ -57,4 +57,37 @@ FlowScales OscillatingFlow::scales() const {
   return {velocity, velocity * time, time};
 }
 
+namespace {
+const OscillatingFlowParameters kDefaults{};
+const core::VectorKey direction_key{"fluid.flow.direction", kDefaults.direction,
+                                    core::NumberRule::any(), "",
+                                    "(oscillating) e (normalized, not zero)"};
+const core::NumberKey mean_key{"fluid.flow.mean_velocity", kDefaults.mean_velocity,
+                               core::NumberRule::any(), "m/s",
+                               "(oscillating) U₀; u = e (U₀ + U₁ sin(ω t + φ))"};
+const core::NumberKey amplitude_key{"fluid.flow.amplitude", kDefaults.amplitude,
+                                    core::NumberRule::any(), "m/s", "(oscillating) U₁"};
+const core::NumberKey frequency_key{"fluid.flow.angular_frequency", kDefaults.angular_frequency,
+                                    core::NumberRule::positive(), "rad/s", "(oscillating) ω"};
+const core::NumberKey phase_key{"fluid.flow.phase", kDefaults.phase, core::NumberRule::any(),
+                                "rad", "(oscillating) φ"};
+}  // namespace
+
+std::vector<core::KeySpec> OscillatingFlowParameters::keys() {
+  return {direction_key.spec(), mean_key.spec(), amplitude_key.spec(), frequency_key.spec(),
+          phase_key.spec()};
+}
+
+OscillatingFlowParameters OscillatingFlowParameters::read(core::CaseReader& c,
+                                                          const FlowContext&) {
+  OscillatingFlowParameters p;
+  p.direction = c.get(direction_key);
+  if (p.direction.norm() == 0) c.fail(direction_key.key, "must not be the zero vector");
+  p.mean_velocity = c.get(mean_key);
+  p.amplitude = c.get(amplitude_key);
+  p.angular_frequency = c.get(frequency_key);
+  p.phase = c.get(phase_key);
+  return p;
+}
+
 }  // namespace riley::flows

@@ -65,4 +65,30 @@ FlowScales SolidBodyRotation::scales() const {
   return {rate * parameters_.length_scale, parameters_.length_scale, 1.0 / rate};
 }
 
+namespace {
+const SolidBodyRotationParameters kDefaults{};
+const core::VectorKey angular_velocity_key{"fluid.flow.angular_velocity",
+                                           kDefaults.angular_velocity, core::NumberRule::any(),
+                                           "rad/s", "(solid_body_rotation) Ω; u = Ω × (x − c)"};
+const core::VectorKey center_key{"fluid.flow.center", kDefaults.axis_point,
+                                 core::NumberRule::any(), "m",
+                                 "(solid_body_rotation) c, a point on the axis"};
+const core::NumberKey length_key{"fluid.flow.length_scale", kDefaults.length_scale,
+                                 core::NumberRule::positive(), "m",
+                                 "(solid_body_rotation) L (U = |Ω| L)"};
+}  // namespace
+
+std::vector<core::KeySpec> SolidBodyRotationParameters::keys() {
+  return {angular_velocity_key.spec(), center_key.spec(), length_key.spec()};
+}
+
+SolidBodyRotationParameters SolidBodyRotationParameters::read(core::CaseReader& c,
+                                                              const FlowContext&) {
+  SolidBodyRotationParameters p;
+  p.angular_velocity = c.get(angular_velocity_key);
+  p.axis_point = c.get(center_key);
+  p.length_scale = c.get(length_key);
+  return p;
+}
+
 }  // namespace riley::flows

@@ -6,15 +6,28 @@
 //
 // A steady Navier–Stokes solution with p/ρ = |Ω × (x − c)|²/2. The flow of the Candelier,
 // Angilella & Souhar (2004) closed-form spiral (thesis §3.6, second benchmark).
+#include <vector>
+
+#include "core/case_keys.hpp"
+#include "core/case_reader.hpp"
+#include "flows/flow_info.hpp"
 #include "flows/flow_field.hpp"
 
 namespace riley::flows {
 
+class SolidBodyRotation;
+
 struct SolidBodyRotationParameters {
+  static constexpr FlowInfo info{"solid_body_rotation",
+                                "u = Ω × (x − c), a fluid turning as a rigid body (Candelier et al. 2004)"};
+  using Flow = SolidBodyRotation;
+
   Vec3 angular_velocity = Vec3(0, 0, 1);  // Ω (rad/s)
   Vec3 axis_point = Vec3::Zero();         // c (m), any point on the rotation axis
   // L (m): the distance from the axis at which the scales are taken; U = |Ω| L, T = 1/|Ω|.
   double length_scale = 1.0;
+  static std::vector<core::KeySpec> keys();  // its [fluid.flow] keys
+  static SolidBodyRotationParameters read(core::CaseReader& c, const FlowContext& context);
 };
 
 class SolidBodyRotation final : public FlowField {

@@ -111,4 +111,32 @@ FlowScales TaylorGreenFlow::scales() const {
   return {velocity, length, length / velocity};
 }
 
+namespace {
+const TaylorGreenParameters kDefaults{};
+const core::ChoiceKey form_key{
+    "fluid.flow.form", core::names_of(taylor_green_forms.names),
+    std::string(taylor_green_forms.name(kDefaults.form)),
+    "(taylor_green) \"decaying_2d\" (exact Navier–Stokes solution, decays with the fluid "
+    "viscosity) or \"frozen_3d\""};
+const core::NumberKey velocity_key{"fluid.flow.velocity_scale", kDefaults.velocity,
+                                   core::NumberRule::positive(), "m/s", "(taylor_green) U"};
+const core::NumberKey wavenumber_key{"fluid.flow.wavenumber", kDefaults.wavenumber,
+                                     core::NumberRule::positive(), "1/m",
+                                     "(taylor_green) k; periodic box of side 2π/k"};
+}  // namespace
+
+std::vector<core::KeySpec> TaylorGreenParameters::keys() {
+  return {form_key.spec(), velocity_key.spec(), wavenumber_key.spec()};
+}
+
+TaylorGreenParameters TaylorGreenParameters::read(core::CaseReader& c,
+                                                  const FlowContext& context) {
+  TaylorGreenParameters p;
+  p.form = c.get(form_key, taylor_green_forms);
+  p.velocity = c.get(velocity_key);
+  p.wavenumber = c.get(wavenumber_key);
+  p.kinematic_viscosity = context.kinematic_viscosity;
+  return p;
+}
+
 }  // namespace riley::flows

@@ -9,6 +9,12 @@
 //   is the usual start of the Taylor–Green transition to turbulence, used here as a
 //   divergence-free 3D test field with all three coordinates active):
 //   u = U (sin kx cos ky cos kz, −cos kx sin ky cos kz, 0),  ∂u/∂t = 0.
+#include <vector>
+
+#include "core/case_keys.hpp"
+#include "core/case_reader.hpp"
+#include "core/named_choice.hpp"
+#include "flows/flow_info.hpp"
 #include <array>
 #include <string_view>
 
@@ -17,14 +23,22 @@
 namespace riley::flows {
 
 enum class TaylorGreenForm { decaying_2d, frozen_3d };
-inline constexpr std::array<std::string_view, 2> taylor_green_form_names = {"decaying_2d",
-                                                                            "frozen_3d"};
+inline constexpr core::NamedChoices<TaylorGreenForm, 2> taylor_green_forms{
+    "Taylor-Green form", {"decaying_2d", "frozen_3d"}};
+
+class TaylorGreenFlow;
 
 struct TaylorGreenParameters {
+  static constexpr FlowInfo info{"taylor_green",
+                                "Taylor–Green vortices: the decaying 2D Navier–Stokes solution or a frozen 3D cell, periodic box of side 2π/k"};
+  using Flow = TaylorGreenFlow;
+
   TaylorGreenForm form = TaylorGreenForm::decaying_2d;
   double velocity = 1.0;             // U (m/s)
   double wavenumber = 1.0;           // k (1/m); box side 2π/k
   double kinematic_viscosity = 0.0;  // ν (m²/s), decay rate of decaying_2d (ignored by frozen_3d)
+  static std::vector<core::KeySpec> keys();  // its [fluid.flow] keys
+  static TaylorGreenParameters read(core::CaseReader& c, const FlowContext& context);
 };
 
 class TaylorGreenFlow final : public FlowField {

@@ -35,4 +35,25 @@ FlowScales UniformFlow::scales() const {
   return {velocity, length, time};
 }
 
+namespace {
+const UniformFlowParameters kDefaults{};
+const core::VectorKey velocity_key{"fluid.flow.velocity", kDefaults.velocity,
+                                   core::NumberRule::any(), "m/s",
+                                   "(uniform) U₀ (zero: quiescent fluid)"};
+const core::NumberKey length_key{"fluid.flow.length_scale", kDefaults.length_scale,
+                                 core::NumberRule::positive(), "m",
+                                 "(uniform) L, for the applicability report"};
+}  // namespace
+
+std::vector<core::KeySpec> UniformFlowParameters::keys() {
+  return {velocity_key.spec(), length_key.spec()};
+}
+
+UniformFlowParameters UniformFlowParameters::read(core::CaseReader& c, const FlowContext&) {
+  UniformFlowParameters p;
+  p.velocity = c.get(velocity_key);
+  p.length_scale = c.get(length_key);
+  return p;
+}
+
 }  // namespace riley::flows

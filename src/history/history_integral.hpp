@@ -37,6 +37,8 @@
 #include <string>
 #include <vector>
 
+#include "core/named_choice.hpp"
+#include "history/history_kernels.hpp"
 #include "history/kernel_table.hpp"
 #include "history/window_weights.hpp"
 
@@ -48,9 +50,12 @@ enum class Method {
   window,       // only the window [t − t_w, t]; the tail is neglected (Dorgan & Loth 2007)
   window_tail,  // window + exponential tail (MAE; thesis §3.3)
 };
+inline constexpr core::NamedChoices<Method, 4> methods{
+    "history method", {"none", "full", "window", "window_tail"}};
 
 struct Settings {
   Method method = Method::window_tail;
+  HistoryKernel kernel_kind;  // the kernel K (history_kernels.hpp)
   int order = 2;                // interpolation order of the quadrature: 1, 2 or 3
   double window = 0.1;          // t_w (s); N_w = round(t_w / h) quadrature steps in the window
   int quadrature_substeps = 1;  // N_q: quadrature step h = N_q Δt (thesis §3.3.1)

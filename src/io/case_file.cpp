@@ -175,34 +175,6 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 // ---------------------------------------------------------------------------------------------
-bool NumberRule::accepts(double x) const {
-  switch (kind) {
-    case Kind::any:
-      return true;
-    case Kind::positive:
-      return x > 0;
-    case Kind::non_negative:
-      return x >= 0;
-    case Kind::range:
-      return x >= min && x <= max;
-  }
-  return false;
-}
-
-std::string NumberRule::describe() const {
-  switch (kind) {
-    case Kind::any:
-      return "a finite number";
-    case Kind::positive:
-      return "a positive number";
-    case Kind::non_negative:
-      return "a number >= 0";
-    case Kind::range:
-      return fmt::format("a number between {} and {}", min, max);
-  }
-  return "a number";
-}
-
 // ---------------------------------------------------------------------------------------------
 CaseFile::CaseFile() : impl_(std::make_unique<Impl>()) {}
 CaseFile::CaseFile(CaseFile&&) noexcept = default;
@@ -585,6 +557,84 @@ std::vector<long long> CaseFile::integer_list(std::string_view key, long long mi
   return values;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Declared keys: the declaration's default, rule and unit through the accessors above.
+namespace {
+[[noreturn]] void computed_default_not_given(const std::string& key) {
+  throw std::logic_error("the key " + key +
+                         " has a computed default: read it with get(key, default)");
+}
+}  // namespace
+
+double CaseFile::get(const core::NumberKey& k) {
+  if (k.fallback) return number(k.key, *k.fallback, k.rule, k.unit);
+  if (k.default_text != "required") computed_default_not_given(k.key);
+  return number(k.key, k.rule, k.unit);
+}
+
+double CaseFile::get(const core::NumberKey& k, double computed_default) {
+  return number(k.key, computed_default, k.rule, k.unit);
+}
+
+std::optional<double> CaseFile::get_optional(const core::NumberKey& k) {
+  return optional_number(k.key, k.rule, k.unit);
+}
+
+long long CaseFile::get(const core::IntegerKey& k) {
+  if (!k.fallback) computed_default_not_given(k.key);
+  return integer(k.key, *k.fallback, k.min, k.max);
+}
+
+long long CaseFile::get(const core::IntegerKey& k, long long computed_default) {
+  return integer(k.key, computed_default, k.min, k.max);
+}
+
+bool CaseFile::get(const core::FlagKey& k) {
+  return flag(k.key, k.fallback);
+}
+
+std::string CaseFile::get(const core::TextKey& k) {
+  if (k.fallback) return text(k.key, *k.fallback);
+  if (k.default_text != "required") computed_default_not_given(k.key);
+  return text(k.key);
+}
+
+std::string CaseFile::get(const core::TextKey& k, std::string_view computed_default) {
+  return text(k.key, computed_default);
+}
+
+std::filesystem::path CaseFile::get(const core::FileKey& k) {
+  return file_path(k.key, k.prefix);
+}
+
+std::string CaseFile::get(const core::ChoiceKey& k) {
+  const std::vector<std::string_view> names(k.names.begin(), k.names.end());
+  if (k.fallback) return choice(k.key, *k.fallback, names);
+  return choice(k.key, names);
+}
+
+Vec3 CaseFile::get(const core::VectorKey& k) {
+  if (k.fallback) return vector3(k.key, *k.fallback, k.rule, k.unit);
+  if (k.default_text != "required") computed_default_not_given(k.key);
+  return vector3(k.key, k.rule, k.unit);
+}
+
+Vec3 CaseFile::get(const core::VectorKey& k, const Vec3& computed_default) {
+  return vector3(k.key, computed_default, k.rule, k.unit);
+}
+
+std::vector<Vec3> CaseFile::get(const core::VectorListKey& k) {
+  return vector3_list(k.key, k.rule, k.unit);
+}
+
+std::vector<double> CaseFile::get(const core::NumberListKey& k) {
+  return number_list(k.key, k.rule, k.unit);
+}
+
+std::vector<long long> CaseFile::get(const core::IntegerListKey& k) {
+  return integer_list(k.key, k.min, k.max);
+}
+
 std::size_t CaseFile::table_count(std::string_view key) const {
   const toml::node* node = find_node(impl_->root, key);
   if (!node) return 0;
@@ -605,7 +655,8 @@ std::vector<std::string> CaseFile::table_keys(std::string_view key) const {
 }
 
 // ---------------------------------------------------------------------------------------------
-void CaseFile::reject_unknown_keys() const {
+void CaseFile::reject_unknown_keys(
+    const std::function<std::string(std::string_view key)>& explain) const {
   std::vector<std::pair<std::string, const toml::node*>> unknown;
   auto accepted = [&](const std::string& path) {
     for (const std::string& prefix : accepted_prefixes_) {
@@ -642,6 +693,12 @@ void CaseFile::reject_unknown_keys() const {
 
   std::vector<std::string> lines;
   for (const auto& [path, node] : unknown) {
+    if (explain) {
+      if (const std::string why = explain(path); !why.empty()) {
+        lines.push_back(fmt::format("{}: '{}' {}", where_key(path), path, why));
+        continue;
+      }
+    }
     // Suggest a known key: first among the siblings, then among all keys.
     std::vector<std::string> siblings, all(queried_.begin(), queried_.end());
     for (const std::string& known : queried_) {
@@ -660,7 +717,7 @@ void CaseFile::reject_unknown_keys() const {
   const std::string first_place = where_key(unknown.front().first);
   std::string message = lines.front().substr(first_place.size() + 2);
   for (std::size_t i = 1; i < lines.size(); ++i) message += "\n" + lines[i];
-  if (lines.size() > 1) message += fmt::format("\n({} unknown keys)", lines.size());
+  if (lines.size() > 1) message += fmt::format("\n({} keys not used)", lines.size());
   message += "\nEvery key is listed in docs/case-reference.md.";
   throw InputError(first_place, message);
 }

@@ -39,7 +39,7 @@ namespace {
 
 flows::FlowNeeds needs_of(const ForceModel& forces) {
   flows::FlowNeeds needs;
-  needs.gradient = forces.shear_lift != ShearLiftLaw::none || forces.torque != TorqueLaw::none;
+  needs.gradient = !forces.shear_lift.is<NoLift>() || tracks_rotation(forces);
   needs.laplacian = forces.faxen;
   return needs;
 }
@@ -50,7 +50,7 @@ Vec3 block_vorticity(const FlowBlock& b, std::size_t i) {
 }
 
 double sphere_inertia(double radius, double density) {
-  return 0.4 * sphere_mass(radius, density) * radius * radius;  // I_p = 2/5 m_p a²
+  return core::sphere_moment_of_inertia(radius, density);  // I_p = 2/5 m_p a²
 }
 
 }  // namespace
@@ -59,7 +59,7 @@ MreIntegrator::MreIntegrator(const flows::FlowField& flow, const MreModel& model
                              double start_time)
     : flow_(flow), model_(model), dt_(time_step), start_time_(start_time) {
   if (!(time_step > 0)) throw std::invalid_argument("MreIntegrator: time step must be positive");
-  if (model_.forces.spin_lift != SpinLiftLaw::none && model_.forces.torque == TorqueLaw::none) {
+  if (!model_.forces.spin_lift.is<NoLift>() && !tracks_rotation(model_.forces)) {
     throw std::invalid_argument("MreIntegrator: spin lift needs the torque (rotation tracking)");
   }
 }
@@ -278,8 +278,8 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
 #pragma omp simd
     for (std::size_t i = 0; i < count; ++i) {
       const double a = radius[i];
-      const double volume = 4.0 / 3.0 * std::numbers::pi * a * a * a;
-      const double mass = (density[i] + added_mass * rho_f) * volume;
+      const double volume = core::sphere_volume(a);
+      const double mass = (density[i] + added_mass * rho_f) * volume;  // m_p + C_A m_f
       const double cb = history_on * 6.0 * a * a * sqrt_pi_rho_mu;  // C_B
       const double fa = faxen * a * a;
       const double inv = 1.0 / (mass + cb * w0);
@@ -404,35 +404,37 @@ void MreIntegrator::compute_forces(std::size_t g, std::size_t count, const Scrat
   const double mu = fluid.dynamic_viscosity();
   const double buoyancy = forces.buoyancy ? 1.0 : 0.0;
   const double undisturbed = forces.undisturbed_flow ? 1.0 : 0.0;
-  const double added_mass = forces.added_mass ? added_mass_coefficient : 0.0;
+  const double added_mass = forces.added_mass ? 1.0 : 0.0;  // C_A is in the force's function
   const Vec3 gravity = forces.gravity;
-  // One instance of the loop per kind of drag correction f(Re_d): Stokes (f = 1) gets its own,
-  // which the compiler vectorizes; the correlations are called per particle.
-  auto force_loop = [&](auto drag_correction_of, auto with_laplacian) {
+  const ParticleShape shape{forces.sphericity, 1.0};
+  // The forces of particles/forces/ (the functions the force tests check), per component. One
+  // instance of the loop per drag law (the law's f(Re_d) inlined; Stokes' f = 1 vectorizes) and
+  // per Faxén choice: no branch in the loop.
+  auto force_loop = [&](auto drag_law, auto with_laplacian) {
     constexpr bool laplacian = decltype(with_laplacian)::value;
 #pragma omp simd
     for (std::size_t i = 0; i < count; ++i) {
       const double a = radius[i];
-      const double volume = 4.0 / 3.0 * std::numbers::pi * a * a * a;
+      const double volume = core::sphere_volume(a);
       const double particle_mass = density[i] * volume;
       const double fluid_mass = rho_f * volume;
-      const double weight = particle_mass - buoyancy * fluid_mass;
-      double acceleration[3] = {b.du_dt[0][i], b.du_dt[1][i], b.du_dt[2][i]};
-      double added[3] = {acceleration[0], acceleration[1], acceleration[2]};
-      double slip[3] = {b.u[0][i] - vx[i], b.u[1][i] - vy[i], b.u[2][i] - vz[i]};
-      if constexpr (laplacian) {
-        for (int d = 0; d < 3; ++d) {
-          added[d] += faxen_added_mass_factor * a * a * b.dlap_dt[d][i];
-          slip[d] += faxen_drag_factor * a * a * b.lap[d][i];
-        }
+      double slip[3], force[3];
+      for (int d = 0; d < 3; ++d) {
+        const double u = b.u[d][i], v = d == 0 ? vx[i] : d == 1 ? vy[i] : vz[i];
+        slip[d] = laplacian ? faxen_slip(u, v, a, b.lap[d][i]) : u - v;
       }
       const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
       const double drag =
-          6.0 * std::numbers::pi * mu * a * drag_correction_of(2.0 * a * speed / nu);
-      double force[3];
+          drag_rate(drag_law, shape, mu, a, diameter_reynolds_number(a, speed, nu));
       for (int d = 0; d < 3; ++d) {
-        force[d] = weight * gravity[d] + undisturbed * fluid_mass * acceleration[d] +
-                   added_mass * fluid_mass * added[d] + drag * slip[d];
+        const double acceleration = b.du_dt[d][i];
+        const double added =
+            laplacian ? added_mass_explicit_force(added_mass * fluid_mass, a, acceleration,
+                                                  b.dlap_dt[d][i])
+                      : added_mass_explicit_force(added_mass * fluid_mass, acceleration);
+        force[d] = weight_minus_buoyancy(particle_mass, buoyancy * fluid_mass, gravity[d]) +
+                   undisturbed_flow_force(undisturbed * fluid_mass, acceleration) + added +
+                   drag * slip[d];
       }
       fxo[i] = fx[i];
       fyo[i] = fy[i];
@@ -442,31 +444,24 @@ void MreIntegrator::compute_forces(std::size_t g, std::size_t count, const Scrat
       fz[i] = force[2];
     }
   };
-  auto stokes = [](double) { return 1.0; };
-  auto correlation = [&](double re_d) {
-    return drag_correction(forces.drag, re_d, forces.sphericity);
-  };
-  if (forces.drag == DragLaw::stokes) {
+  forces.drag.visit([&](auto drag_law) {
     if (forces.faxen) {
-      force_loop(stokes, std::true_type{});
+      force_loop(drag_law, std::true_type{});
     } else {
-      force_loop(stokes, std::false_type{});
+      force_loop(drag_law, std::false_type{});
     }
-  } else if (forces.faxen) {
-    force_loop(correlation, std::true_type{});
-  } else {
-    force_loop(correlation, std::false_type{});
-  }
-  if (forces.shear_lift != ShearLiftLaw::none || forces.spin_lift != SpinLiftLaw::none) {
+  });
+  if (!forces.shear_lift.is<NoLift>() || !forces.spin_lift.is<NoLift>()) {
+    const bool spin = s.tracks_rotation();
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t p = g + i;
-      const Vec3 slip(b.u[0][i] - vx[i], b.u[1][i] - vy[i], b.u[2][i] - vz[i]);
-      const Vec3 vorticity = block_vorticity(b, i);
-      Vec3 lift = shear_lift_force(forces.shear_lift, slip, vorticity, radius[i], rho_f, nu);
-      if (forces.spin_lift != SpinLiftLaw::none) {
-        lift += spin_lift_force(forces.spin_lift, slip, Vec3(s.wx[p], s.wy[p], s.wz[p]), vorticity,
-                                radius[i], rho_f, nu);
-      }
+      const LiftInput in{Vec3(b.u[0][i] - vx[i], b.u[1][i] - vy[i], b.u[2][i] - vz[i]),
+                         block_vorticity(b, i),
+                         spin ? Vec3(s.wx[p], s.wy[p], s.wz[p]) : Vec3::Zero(),
+                         radius[i],
+                         rho_f,
+                         nu};
+      const Vec3 lift = lift_force(forces.shear_lift, in) + lift_force(forces.spin_lift, in);
       fx[i] += lift.x();
       fy[i] += lift.y();
       fz[i] += lift.z();
@@ -489,7 +484,7 @@ void MreIntegrator::prepare() {
   std::size_t total = 0;
   for (const Release& r : releases) total += r.positions.size();
   const bool rotation =
-      model_.forces.torque != TorqueLaw::none || (external_ != nullptr && external_->has_torques());
+      tracks_rotation(model_.forces) || (external_ != nullptr && external_->has_torques());
   store_.resize(total, rotation, external_ != nullptr);
   std::size_t next = 0;
   for (const Release& r : releases) {

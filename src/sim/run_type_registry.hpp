@@ -19,6 +19,9 @@ struct RunType {
   std::string_view name;  // the [simulation] type
   std::string_view doc;   // one line for `riley --help`, `riley keys` and the docs
   std::unique_ptr<Simulation> (*compose)(io::CaseFile& c, const RunContext& context);
+  // The groups of keys it reads (besides [time], simulation.type and output.directory, which
+  // every run type reads): `riley keys`, the reference, and the refusal of the others.
+  std::vector<const core::KeyGroup*> (*key_groups)();
 };
 
 // Every run type, the default ("particles") first.

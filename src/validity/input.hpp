@@ -58,6 +58,7 @@ struct ForceSelection {
   bool undisturbed_flow = true;           // F_U
   bool added_mass = true;                 // F_A
   bool history = true;                    // F_H (Boussinesq–Basset)
+  std::string history_name = "basset";    // the history kernel
   ShearLiftModel shear_lift = ShearLiftModel::none;
   std::string shear_lift_name = "none";
   SpinLiftModel spin_lift = SpinLiftModel::none;

@@ -146,7 +146,8 @@ std::vector<ForceVerdict> build_verdicts(const Input& in, const CaseNumbers& n,
   }
   {  // F_H: the Basset kernel needs Stokes flow and Eq. (2.13)
     ForceVerdict v =
-        start(Force::history, f.history, "basset", s.history / dominant, vs_drag(s.history), table);
+        start(Force::history, f.history, f.history_name, s.history / dominant, vs_drag(s.history),
+              table);
     Conditions c(criteria);
     c.require(CriterionId::radius_ratio);
     c.require(CriterionId::local_reynolds);

@@ -28,7 +28,7 @@ particles::MreModel water_like_model(bool history) {
   model.fluid.density = 1.0;
   model.fluid.kinematic_viscosity = 0.1;
   model.forces.gravity = Vec3::Zero();
-  model.forces.drag = particles::DragLaw::stokes;
+  model.forces.drag = particles::DragLaw::of<particles::StokesDrag>();
   if (history) {
     model.history.method = history::Method::window_tail;
     model.history.window = 0.02;

@@ -61,7 +61,7 @@ inline ImpactResult run_impact(const ImpactSetup& s) {
   if (!s.sphere_on_sphere) model.add_wall(Wall::plane(Vec3::Zero(), Vec3::UnitZ(), 1));
   const HertzImpact theory = setup_theory(s);
   double reference_duration = theory.contact_duration;
-  if (s.contact.law == ContactLaw::linear) {
+  if (s.contact.law == ContactLaw::of<LinearSpring>()) {
     const double m = sphere_mass(s.radius, s.density);
     reference_duration =
         linear_contact_duration(s.contact.normal_stiffness, s.sphere_on_sphere ? 0.5 * m : m, 0.0);

@@ -44,7 +44,7 @@ TEST_P(NormalImpact, RestitutionIsTheSetValueWhenTheContactIsResolved) {
   const Case c = GetParam();
   for (double e : {0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 1.0}) {
     const auto r = run_impact(setup_of(c, e, 240));
-    const double tolerance = (c.law == ContactLaw::linear && e < 0.3) ? 0.02 : 0.01;
+    const double tolerance = (c.law == ContactLaw::of<LinearSpring>() && e < 0.3) ? 0.02 : 0.01;
     EXPECT_NEAR(r.restitution, e, tolerance * e) << "e = " << e;
   }
 }
@@ -54,7 +54,7 @@ TEST_P(NormalImpact, RestitutionWithinOnePercentAtThirtyStepsFromHalf) {
   // (measured: 0.75 % VV, 0.47 % AB2 at e = 0.5); the linear law, whose damping force jumps on
   // at first touch, for e ≥ 0.9 (1.2–1.4 % at e = 0.7).
   const Case c = GetParam();
-  const double lowest = c.law == ContactLaw::linear ? 0.9 : 0.5;
+  const double lowest = c.law == ContactLaw::of<LinearSpring>() ? 0.9 : 0.5;
   for (double e : {0.5, 0.7, 0.9, 1.0}) {
     if (e < lowest) continue;
     const auto r = run_impact(setup_of(c, e, 30));
@@ -75,7 +75,7 @@ TEST_P(NormalImpact, RestitutionErrorConvergesAtFirstOrder) {
 }
 
 TEST_P(NormalImpact, ElasticDurationAndPeakForceAreHertzTheory) {
-  if (GetParam().law != ContactLaw::hertz_mindlin) GTEST_SKIP() << "Hertz theory";
+  if (GetParam().law != ContactLaw::of<HertzMindlin>()) GTEST_SKIP() << "Hertz theory";
   const auto r = run_impact(setup_of(GetParam(), 1.0));
   // Duration from interpolated crossings (error O(Δt²)), peak force sampled at the steps
   // (error ≤ (π Δt/t_c)²/8 ≈ 0.14 % at 30 steps): the requirement is 2 %.
@@ -86,22 +86,22 @@ TEST_P(NormalImpact, ElasticDurationAndPeakForceAreHertzTheory) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Laws, NormalImpact,
-                         ::testing::Values(Case{ContactLaw::hertz_mindlin, false, false},
-                                           Case{ContactLaw::hertz_mindlin, true, false},
-                                           Case{ContactLaw::hertz_mindlin, false, true},
-                                           Case{ContactLaw::hertz_mindlin, true, true},
-                                           Case{ContactLaw::linear, false, false},
-                                           Case{ContactLaw::linear, true, true}),
+                         ::testing::Values(Case{ContactLaw::of<HertzMindlin>(), false, false},
+                                           Case{ContactLaw::of<HertzMindlin>(), true, false},
+                                           Case{ContactLaw::of<HertzMindlin>(), false, true},
+                                           Case{ContactLaw::of<HertzMindlin>(), true, true},
+                                           Case{ContactLaw::of<LinearSpring>(), false, false},
+                                           Case{ContactLaw::of<LinearSpring>(), true, true}),
                          [](const auto& param_info) {
                            const Case& c = param_info.param;
-                           return std::string(contact_law_name(c.law)) +
+                           return std::string(c.law.name()) +
                                   (c.sphere_on_sphere ? "_sphere" : "_wall") +
                                   (c.adams_bashforth ? "_ab2" : "_verlet");
                          });
 
 TEST(NormalImpact, DISABLED_ErrorsPrinted) {
   // Not a check: the measured numbers for docs/verification/dem.md.
-  for (ContactLaw law : {ContactLaw::hertz_mindlin, ContactLaw::linear}) {
+  for (ContactLaw law : {ContactLaw::of<HertzMindlin>(), ContactLaw::of<LinearSpring>()}) {
     for (bool ab2 : {false, true}) {
       for (double e : {0.1, 0.5, 0.9}) {
         for (double steps : {15.0, 30.0, 60.0, 120.0, 240.0}) {
@@ -113,7 +113,7 @@ TEST(NormalImpact, DISABLED_ErrorsPrinted) {
           s.adams_bashforth = ab2;
           const auto r = run_impact(s);
           std::printf("%s %s e=%.1f steps=%4.0f rel.err=%+.2e\n",
-                      std::string(contact_law_name(law)).c_str(), ab2 ? "AB2" : "VV ", e, steps,
+                      std::string(law.name()).c_str(), ab2 ? "AB2" : "VV ", e, steps,
                       r.restitution / e - 1);
         }
       }

@@ -118,7 +118,7 @@ TEST(ObliqueImpact, LinearSpringNoSlipIsTheClosedForm) {
   // Also κ = 0.5: u_end = u_0 cos(π √(7/4)). Tolerance 1 % of u_0 (first-order onset, 200 steps).
   for (double ratio : {2.0 / 7.0, 0.5}) {
     ImpactSetup s = oblique(30 * kDegree, 1.0, 1e4);
-    s.contact.law = ContactLaw::linear;
+    s.contact.law = ContactLaw::of<LinearSpring>();
     s.contact.normal_stiffness = 2e6;
     s.contact.tangential_stiffness_ratio = ratio;
     const auto r = run_impact(s);

@@ -16,7 +16,7 @@ constexpr double pi = std::numbers::pi;
 
 TEST(FlowCatalog, NamesRoundTripAndMatchTheFlows) {
   for (std::size_t i = 0; i < flow_kind_names.size(); ++i) {
-    const auto kind = static_cast<FlowKind>(i);
+    const auto kind = FlowKind::at_index(i);
     EXPECT_EQ(flow_kind_from_name(flow_kind_name(kind)), kind);
     const auto parameters = default_parameters(kind);
     EXPECT_EQ(kind_of(parameters), kind);

@@ -50,7 +50,7 @@ inline particles::MreModel candelier_model(history::Method method,
   m.fluid.density = 1000.0;
   m.fluid.kinematic_viscosity = 2e-4;
   m.forces.gravity = Vec3::Zero();
-  m.forces.drag = particles::DragLaw::stokes;
+  m.forces.drag = particles::DragLaw::of<particles::StokesDrag>();
   m.history.method = method;
   m.history.order = 2;
   m.history.window = 0.1;

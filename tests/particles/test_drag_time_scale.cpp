@@ -13,7 +13,7 @@ namespace {
 
 TEST(DragTimeScale, IsTheResponseTimeForStokesDragAtAnySlip) {
   ForceModel forces;
-  forces.drag = DragLaw::stokes;
+  forces.drag = DragLaw::of<StokesDrag>();
   const FluidProperties water{1000.0, 1e-6};
   const double tau_p = response_time(1e-4, 2000.0, water);
   for (const double slip : {0.0, 0.01, 1.0, 30.0}) {
@@ -28,7 +28,7 @@ TEST(DragTimeScale, IsTheResponseTimeForStokesDragAtAnySlip) {
 TEST(DragTimeScale, FollowsTheSchillerNaumannSlopeInClosedForm) {
   // f = 1 + 0.15 Re^0.687: d(f Re)/dRe = 1 + 0.15 · 1.687 Re^0.687.
   ForceModel forces;
-  forces.drag = DragLaw::schiller_naumann;
+  forces.drag = DragLaw::of<SchillerNaumannDrag>();
   const FluidProperties water{1000.0, 1e-6};
   const double a = 1e-4, rho = 2000.0;
   for (const double slip : {0.05, 1.04, 4.0}) {  // Re_d = 10, 208, 800
@@ -45,10 +45,10 @@ TEST(DragTimeScale, FollowsTheSchillerNaumannSlopeInClosedForm) {
 
 TEST(DragTimeScale, ExpectedSlipIsTheLargerOfReleaseSlipAndSettlingSpeed) {
   ForceModel forces;
-  forces.drag = DragLaw::schiller_naumann;
+  forces.drag = DragLaw::of<SchillerNaumannDrag>();
   forces.gravity = Vec3(0, 0, -9.81);
   const FluidProperties water{1000.0, 1e-6};
-  SettlingProblem p{DragModel{DragLaw::schiller_naumann, {}}, 1e-4, 2000.0, 1000.0, 1e-6, 9.81};
+  SettlingProblem p{DragModel{DragLaw::of<SchillerNaumannDrag>(), {}}, 1e-4, 2000.0, 1000.0, 1e-6, 9.81};
   const double settling = terminal_velocity(p);
   EXPECT_NEAR(expected_slip_speed(forces, water, 1e-4, 2000.0, 0.0), settling, 1e-12);
   EXPECT_DOUBLE_EQ(expected_slip_speed(forces, water, 1e-4, 2000.0, 2.0), 2.0);

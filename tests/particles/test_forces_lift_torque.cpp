@@ -25,11 +25,12 @@ Vec3 shear_vorticity(double shear_rate) {
 }
 
 TEST(LiftLaws, NameTables) {
-  EXPECT_EQ(shear_lift_law_from_name("mei"), ShearLiftLaw::mei);
-  EXPECT_EQ(shear_lift_law_name(ShearLiftLaw::saffman), "saffman");
-  EXPECT_EQ(spin_lift_law_from_name("rubinow_keller"), SpinLiftLaw::rubinow_keller);
-  EXPECT_EQ(torque_law_from_name("none"), TorqueLaw::none);
-  EXPECT_THROW((void)shear_lift_law_from_name("saffmann"), core::InputError);
+  EXPECT_EQ(ShearLiftLaw::named("mei", "shear lift law"), ShearLiftLaw::of<MeiLift>());
+  EXPECT_EQ(ShearLiftLaw::of<SaffmanLift>().name(), "saffman");
+  EXPECT_EQ(SpinLiftLaw::named("rubinow_keller", "spin lift law"),
+            SpinLiftLaw::of<RubinowKellerLift>());
+  EXPECT_EQ(TorqueLaw::named("none", "torque law"), TorqueLaw::of<NoTorque>());
+  EXPECT_THROW((void)ShearLiftLaw::named("saffmann", "shear lift law"), core::InputError);
 }
 
 TEST(SaffmanLift, HandValue) {
@@ -81,8 +82,10 @@ TEST(MeiLift, ForceIsCorrectionTimesSaffman) {
   const Vec3 saffman = saffman_lift(slip, vorticity, 1e-3, rho, nu);
   const Vec3 mei = mei_lift(slip, vorticity, 1e-3, rho, nu);
   EXPECT_NEAR((mei - 0.225950313898 * saffman).norm(), 0.0, 1e-11 * saffman.norm());
-  EXPECT_EQ(shear_lift_force(ShearLiftLaw::mei, slip, vorticity, 1e-3, rho, nu), mei);
-  EXPECT_EQ(shear_lift_force(ShearLiftLaw::none, slip, vorticity, 1e-3, rho, nu), Vec3::Zero());
+  // Through the registry, as the integrator calls it.
+  const LiftInput in{slip, vorticity, Vec3::Zero(), 1e-3, rho, nu};
+  EXPECT_EQ(lift_force(ShearLiftLaw::of<MeiLift>(), in), mei);
+  EXPECT_EQ(lift_force(ShearLiftLaw::of<NoLift>(), in), Vec3::Zero());
   EXPECT_EQ(mei_lift(Vec3::Zero(), vorticity, 1e-3, rho, nu), Vec3::Zero());
 }
 
@@ -97,9 +100,10 @@ TEST(RubinowKellerLift, MagnusDirectionAndHandValue) {
   EXPECT_NEAR(
       rubinow_keller_lift(Vec3(0.3, 0.1, -0.2), 0.5 * vorticity, vorticity, 1e-3, rho).norm(), 0.0,
       1e-25);
-  EXPECT_EQ(
-      spin_lift_force(SpinLiftLaw::none, Vec3(1, 0, 0), Vec3(0, 0, 1), Vec3::Zero(), 1e-3, rho, nu),
-      Vec3::Zero());
+  const LiftInput spinning{Vec3(1, 0, 0), Vec3::Zero(), Vec3(0, 0, 1), 1e-3, rho, nu};
+  EXPECT_EQ(lift_force(SpinLiftLaw::of<NoLift>(), spinning), Vec3::Zero());
+  EXPECT_EQ(lift_force(SpinLiftLaw::of<RubinowKellerLift>(), spinning),
+            rubinow_keller_lift(Vec3(1, 0, 0), Vec3(0, 0, 1), Vec3::Zero(), 1e-3, rho));
 }
 
 TEST(RubinowKellerTorque, HandValueAndSplit) {
@@ -113,7 +117,7 @@ TEST(RubinowKellerTorque, HandValueAndSplit) {
   const Vec3 expected = 8 * pi * mu * 1e-9 * (Vec3(0, 0, 1) - spin);
   EXPECT_NEAR((torque.at(spin) - expected).norm(), 0.0, 1e-24);
   EXPECT_NEAR(torque.at(Vec3(0, 0, 1)).norm(), 0.0, 1e-26);
-  EXPECT_EQ(hydrodynamic_torque(TorqueLaw::none, Vec3(0, 0, 2), 1e-3, mu).at(spin), Vec3::Zero());
+  EXPECT_EQ(hydrodynamic_torque(TorqueLaw::of<NoTorque>(), Vec3(0, 0, 2), 1e-3, mu).at(spin), Vec3::Zero());
 }
 
 TEST(RubinowKellerTorque, ImplicitRelaxationToHalfTheVorticity) {

@@ -28,16 +28,16 @@ TEST(TerminalVelocity, StokesLaw) {
 TEST(TerminalVelocity, ThesisTable31IsTheStokesValue) {
   // Stokes: 2·500·9.81·(3.9685e-4)² / (9·1e-3) = 0.171664 m/s: the thesis's W_ter = 0.172 m/s
   // (3 digits) is Stokes's law. But Re_d = 2 a W / ν = 136.2 there, far outside Stokes drag.
-  const double stokes = terminal_velocity(table_3_1(DragLaw::stokes));
+  const double stokes = terminal_velocity(table_3_1(DragLaw::of<StokesDrag>()));
   EXPECT_NEAR(stokes, 0.171664015525, 1e-11);
   EXPECT_NEAR(stokes, 0.172, 0.0005);
   EXPECT_NEAR(2 * 3.9685e-4 * stokes / 1e-6, 136.2497291, 1e-6);
   // A finite-Re law settles the same particle three times slower (independent 30-digit solution
   // of the same balance with mpmath.findroot): SN 0.0564077998 m/s (Re_d 44.8),
   // HL 0.0555721384 m/s (Re_d 44.1).
-  EXPECT_NEAR(terminal_velocity(table_3_1(DragLaw::schiller_naumann)), 0.0564077998174836,
+  EXPECT_NEAR(terminal_velocity(table_3_1(DragLaw::of<SchillerNaumannDrag>())), 0.0564077998174836,
               0.0564 * 1e-12);
-  EXPECT_NEAR(terminal_velocity(table_3_1(DragLaw::haider_levenspiel)), 0.0555721384071282,
+  EXPECT_NEAR(terminal_velocity(table_3_1(DragLaw::of<HaiderLevenspielDrag>())), 0.0555721384071282,
               0.0556 * 1e-12);
 }
 
@@ -46,9 +46,9 @@ TEST(TerminalVelocity, RecoversAConstructedBalanceForEveryLaw) {
   // The solver, which knows only ρ_p, must return v.
   const double a = 1e-3, rho_f = 1000.0, nu = 1e-6, g = 9.81, mu = rho_f * nu;
   const ParticleShape shapes[] = {{1.0, 1.0}, {0.7, 1.1}};
-  for (std::size_t i = 0; i < drag_law_names.size(); ++i) {
+  for (std::size_t i = 0; i < DragLaws::size; ++i) {
     for (const ParticleShape& shape : shapes) {
-      const DragModel model{static_cast<DragLaw>(i), shape};
+      const DragModel model{DragLaw::at_index(i), shape};
       for (const double re_d : {0.05, 3.0, 50.0, 600.0}) {
         const double v = re_d * nu / (2 * a);
         const double rho_p = rho_f + 9 * mu * drag_correction(model, re_d) * v / (2 * a * a * g);
@@ -59,7 +59,7 @@ TEST(TerminalVelocity, RecoversAConstructedBalanceForEveryLaw) {
         const double representation =
             std::numeric_limits<double>::epsilon() * rho_p / (rho_p - rho_f);
         EXPECT_NEAR(found, v, v * (1e-13 + 2 * representation))
-            << drag_law_name(model.law) << " Re_d = " << re_d;
+            << model.law.name() << " Re_d = " << re_d;
       }
     }
   }
@@ -70,7 +70,7 @@ TEST(TerminalVelocity, SmallParticlesTendToStokes) {
   // correction 0.15 Re_d^0.687 = 3.1e-5 is the whole departure from Stokes's law.
   const SettlingProblem stokes{DragModel{}, 1e-6, 2000.0, 1000.0, 1e-6, 9.81};
   SettlingProblem sn = stokes;
-  sn.drag.law = DragLaw::schiller_naumann;
+  sn.drag.law = DragLaw::of<SchillerNaumannDrag>();
   const double vs = terminal_velocity(stokes);
   const double re = 2 * 1e-6 * vs / 1e-6;
   const double correction = 0.15 * std::pow(re, 0.687);
@@ -80,7 +80,7 @@ TEST(TerminalVelocity, SmallParticlesTendToStokes) {
 
 TEST(TerminalVelocity, LightParticlesRiseNeutralOnesStay) {
   const SettlingProblem light{
-      DragModel{DragLaw::schiller_naumann, {}}, 5e-4, 800.0, 1000.0, 1e-6, 9.81};
+      DragModel{DragLaw::of<SchillerNaumannDrag>(), {}}, 5e-4, 800.0, 1000.0, 1e-6, 9.81};
   EXPECT_LT(terminal_velocity(light), 0.0);
   SettlingProblem heavy = light;
   heavy.particle_density = 1200.0;  // same |ρ_p − ρ_f|: the same speed, the other way

@@ -35,9 +35,9 @@ particles::MreModel water(history::Method method = history::Method::none) {
 // is exact for a steady state: the tolerance 1e-9 is round-off over 10^4 steps.
 TEST(MreEngine, TerminalVelocityOfEveryDragLaw) {
   const double radius = 2e-4, density = 2650;
-  for (auto law : {particles::DragLaw::stokes, particles::DragLaw::schiller_naumann,
-                   particles::DragLaw::haider_levenspiel, particles::DragLaw::ganser,
-                   particles::DragLaw::chien}) {
+  for (auto law : {particles::DragLaw::of<particles::StokesDrag>(), particles::DragLaw::of<particles::SchillerNaumannDrag>(),
+                   particles::DragLaw::of<particles::HaiderLevenspielDrag>(), particles::DragLaw::of<particles::GanserDrag>(),
+                   particles::DragLaw::of<particles::ChienDrag>()}) {
     particles::MreModel m = water();
     m.forces.drag = law;
     const flows::UniformFlow quiescent(flows::UniformFlowParameters{});
@@ -56,7 +56,7 @@ TEST(MreEngine, TerminalVelocityOfEveryDragLaw) {
     problem.gravity = 9.81;
     const double expected = particles::terminal_velocity(problem);
     EXPECT_NEAR(-samples.back().velocity.z() / expected, 1.0, 1e-9)
-        << particles::drag_law_names[static_cast<int>(law)]
+        << law.name()
         << ": v = " << samples.back().velocity.z() << ", balance " << expected;
   }
 }
@@ -67,9 +67,9 @@ TEST(MreEngine, TerminalVelocityOfEveryDragLaw) {
 // error ≈ (Δt/τ_r)²/12 relative; with Δt = τ_r/50 below 5e-5.
 TEST(MreEngine, SpinRelaxesToHalfTheVorticity) {
   particles::MreModel m = water();
-  m.forces.torque = particles::TorqueLaw::rubinow_keller;
+  m.forces.torque = particles::TorqueLaw::of<particles::RubinowKellerTorque>();
   m.forces.gravity = Vec3::Zero();
-  m.forces.drag = particles::DragLaw::stokes;
+  m.forces.drag = particles::DragLaw::of<particles::StokesDrag>();
   flows::SolidBodyRotationParameters p;
   p.angular_velocity = Vec3(0, 0, 2.0);
   const flows::SolidBodyRotation flow(p);
@@ -141,7 +141,7 @@ TEST(MreEngine, ResultsDoNotDependOnTheThreadCount) {
     omp_set_num_threads(threads);
     particles::MreModel m = water(history::Method::window_tail);
     m.forces.gravity = Vec3(0, -9.81, 0);
-    m.forces.drag = particles::DragLaw::schiller_naumann;
+    m.forces.drag = particles::DragLaw::of<particles::SchillerNaumannDrag>();
     m.history.window = 0.03;
     const flows::CellularFlow flow(flows::CellularFlowParameters{});
     particles::MreIntegrator integrator(flow, m, 0.003);

@@ -10,12 +10,21 @@
 
 namespace riley::particles {
 
-// 6π μ a f(Re_d) (kg/s): F_D = drag_rate · s. The integrator may treat the −drag_rate·v part
+// 6π μ a f(Re_d) (kg/s) of the law `Law` (a struct of DragLaws; the integrator's loops are
+// instantiated per law): F_D = drag_rate · s. The integrator may treat the −drag_rate·v part
 // implicitly.
+template <class Law>
+double drag_rate(Law, const ParticleShape& shape, double dynamic_viscosity, double radius,
+                 double re_d) {
+  constexpr double six_pi = 6.0 * std::numbers::pi;
+  return six_pi * dynamic_viscosity * radius * Law::correction(re_d, shape);
+}
+
+// The same, of the law chosen at run time.
 inline double drag_rate(const DragModel& model, double dynamic_viscosity, double radius,
                         double re_d) {
-  constexpr double six_pi = 6.0 * std::numbers::pi;
-  return six_pi * dynamic_viscosity * radius * drag_correction(model, re_d);
+  return model.law.visit(
+      [&](auto law) { return drag_rate(law, model.shape, dynamic_viscosity, radius, re_d); });
 }
 
 // F_D (N) for the slip s (m/s) of a particle of radius a (m) in a fluid of density ρ_f (kg/m³)

@@ -2,18 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "core/error.hpp"
-#include "flows/name_table.hpp"
 
 namespace riley::particles {
-
-std::string_view drag_law_name(DragLaw law) {
-  return flows::name_of(law, drag_law_names);
-}
-
-DragLaw drag_law_from_name(std::string_view name) {
-  return flows::enum_from_name<DragLaw>(name, drag_law_names, "drag law");
-}
 
 void validate(const ParticleShape& shape) {
   if (!(shape.sphericity > 0.0 && shape.sphericity <= 1.0)) {

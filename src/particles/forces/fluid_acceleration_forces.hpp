@@ -13,8 +13,12 @@
 //   F_U* = F_U + C_A m_f (Du/Dt + (a²/10) D(Δu)/Dt).
 // (Thesis Eq. 2.1 prints F_W = (m_f − m_p) g; with g the gravitational acceleration vector,
 // pointing down, the weight minus buoyancy is (m_p − m_f) g, thesis Eq. 4.2.)
-#include <numbers>
+//
+// Each function takes vectors (Vec3) or one component of them (double): the integrator's
+// structure-of-arrays loops call them per component, the same arithmetic.
+#include <type_traits>
 
+#include "core/sphere.hpp"
 #include "core/vec.hpp"
 
 namespace riley::particles {
@@ -25,28 +29,34 @@ inline constexpr double faxen_added_mass_factor = 1.0 / 10.0;  // a²Δu/10 in t
 
 // m = (4/3)π a³ ρ (kg): the particle's mass with its density, the displaced fluid's with ρ_f.
 inline double sphere_mass(double radius, double density) {
-  return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius * density;
+  return core::sphere_mass(radius, density);
 }
 
 // F_U = m_f Du/Dt.
-inline Vec3 undisturbed_flow_force(double fluid_mass, const Vec3& material_derivative) {
+template <class V>
+V undisturbed_flow_force(double fluid_mass, const V& material_derivative) {
   return fluid_mass * material_derivative;
 }
 
-// The explicit part of the added mass force, C_A m_f (Du/Dt + (a²/10) D(Δu)/Dt); pass a zero
-// D(Δu)/Dt to leave out the Faxén term. The implicit part is −C_A m_f dv/dt.
-inline Vec3 added_mass_explicit_force(double fluid_mass, double radius,
-                                      const Vec3& material_derivative,
-                                      const Vec3& laplacian_material_derivative) {
+// The explicit part of the added mass force, C_A m_f (Du/Dt + (a²/10) D(Δu)/Dt). The implicit
+// part is −C_A m_f dv/dt.
+template <class V>
+V added_mass_explicit_force(double fluid_mass, double radius, const V& material_derivative,
+                            const std::type_identity_t<V>& laplacian_material_derivative) {
   return added_mass_coefficient * fluid_mass *
          (material_derivative +
           faxen_added_mass_factor * radius * radius * laplacian_material_derivative);
 }
+// ... without the Faxén term: C_A m_f Du/Dt.
+template <class V>
+V added_mass_explicit_force(double fluid_mass, const V& material_derivative) {
+  return added_mass_coefficient * fluid_mass * material_derivative;
+}
 
 // F_U* = F_U + C_A m_f (Du/Dt + (a²/10) D(Δu)/Dt)  (thesis Eq. 3.51).
-inline Vec3 fluid_acceleration_force(double fluid_mass, double radius,
-                                     const Vec3& material_derivative,
-                                     const Vec3& laplacian_material_derivative) {
+template <class V>
+V fluid_acceleration_force(double fluid_mass, double radius, const V& material_derivative,
+                           const std::type_identity_t<V>& laplacian_material_derivative) {
   return undisturbed_flow_force(fluid_mass, material_derivative) +
          added_mass_explicit_force(fluid_mass, radius, material_derivative,
                                    laplacian_material_derivative);
@@ -57,14 +67,16 @@ inline double effective_mass(double particle_mass, double fluid_mass) {
   return particle_mass + added_mass_coefficient * fluid_mass;
 }
 
-// F_W = (m_p − m_f) g.
-inline Vec3 weight_minus_buoyancy(double particle_mass, double fluid_mass, const Vec3& gravity) {
+// F_W = (m_p − m_f) g; pass m_f = 0 for the weight alone (no buoyancy).
+template <class V>
+V weight_minus_buoyancy(double particle_mass, double fluid_mass, const V& gravity) {
   return (particle_mass - fluid_mass) * gravity;
 }
 
 // The slip of the drag and history terms with the Faxén correction: u − v + (a²/6) Δu.
-inline Vec3 faxen_slip(const Vec3& fluid_velocity, const Vec3& particle_velocity, double radius,
-                       const Vec3& laplacian) {
+template <class V>
+V faxen_slip(const V& fluid_velocity, const std::type_identity_t<V>& particle_velocity,
+             double radius, const std::type_identity_t<V>& laplacian) {
   return fluid_velocity - particle_velocity + faxen_drag_factor * radius * radius * laplacian;
 }
 

@@ -8,100 +8,323 @@
 #include <numeric>
 #include <utility>
 
-#include "sim/cases/named_choice.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 
 namespace riley::sim {
 
-using io::NumberRule;
+using core::NumberRule;
 
 namespace {
 
-dem::Material read_material(io::CaseFile& c, const std::string& key, const std::string& name,
-                            const dem::Material* fallback) {
+// ---- [dem]: the contact law and the default material "default" ---------------------------------
+const dem::ContactSettings kContact{};
+const dem::ContactModelSettings kModel{};
+const DemCase kDem{};
+const core::ChoiceKey contact_key{
+    "dem.contact", core::names_of(dem::ContactLaws::names), std::string(kContact.law.name()),
+    "contact law (dem/contact_laws/: one file per law): \"hertz_mindlin\" (Hertz normal force "
+    "with damping from the restitution; Mindlin–Deresiewicz tangential spring with Coulomb limit "
+    "and history; Thornton, Cummins & Cleary 2013) or \"linear\" (spring–dashpot)"};
+const core::NumberKey young_key{"dem.young_modulus", core::required, NumberRule::positive(), "Pa",
+                                "E of the particles' material \"default\""};
+const core::NumberKey poisson_key{"dem.poisson_ratio", 0.3, NumberRule::between(0.0, 0.4999), "",
+                                  "ν of \"default\""};
+const dem::PairProperties kPair{};
+const core::NumberKey restitution_key{
+    "dem.restitution", kPair.restitution, NumberRule::between(0.01, 1.0), "",
+    "coefficient of normal restitution e of every material pair not in [[dem.pairs]]"};
+const core::NumberKey friction_key{"dem.friction", kPair.friction, NumberRule::non_negative(), "",
+                                   "Coulomb sliding friction μ, same default rule"};
+const core::NumberKey rolling_key{
+    "dem.rolling_friction", kPair.rolling_friction, NumberRule::non_negative(), "",
+    "rolling resistance μ_r: torque −μ_r R* F_n ω_rel/|ω_rel|; 0: none"};
+const core::FlagKey tangential_damping_key{
+    "dem.tangential_damping", kContact.tangential_damping,
+    "tangential dashpot with the normal damping ratio (Tsuji et al. 1992); false: none"};
+const core::FlagKey particle_contacts_key{
+    "dem.particle_contacts", kModel.particle_contacts,
+    "ξ_C of thesis Eq. (A.1): false switches particle–particle contacts off (walls only)"};
+const core::NumberKey skin_key{"dem.skin", core::computed_default("0.2 × the largest radius"),
+                               NumberRule::non_negative(), "m",
+                               "Verlet skin of the neighbour list (0: the default)"};
+const core::NumberKey max_impact_key{
+    "dem.max_impact_speed", core::required, NumberRule::positive(), "m/s",
+    "largest expected impact (normal relative) speed: the shortest Hertz contact for the "
+    "time-step checks (thesis §A.2)"};
+const core::IntegerKey steps_per_contact_key{"dem.steps_per_contact",
+                                             kDem.rule.steps_per_contact, 15, 100000, "",
+                                             "N: recommended steps per shortest contact"};
+const core::NumberKey safety_key{"dem.safety_factor", kDem.rule.safety_factor,
+                                 NumberRule::between(0.01, 1.0), "",
+                                 "recommended step = t_c / N × factor"};
+const core::NumberKey overlap_key{"dem.overlap_tolerance", kDem.overlap_tolerance,
+                                  NumberRule::between(0.0, 1.0), "× radius",
+                                  "initial overlaps allowed, relative to the smaller radius"};
+const core::IntegerListKey analytic_key{
+    "dem.analytic_particles", 0, 1LL << 62,
+    "store indices of the \"analytic\" particles whose impacts are recorded (thesis §A.4.1): "
+    "releases in time order (stable), positions in order",
+    "none"};
+const core::IntegerKey analytic_every_key{"dem.analytic_every", kDem.analytic_every, 0,
+                                          1'000'000'000, "",
+                                          "also every N-th particle is analytic (0: none)"};
+const core::IntegerKey summary_key{
+    "dem.output.summary", kDem.summary_every, 1, 1'000'000'000, "particle steps",
+    "steps between rows of dem.csv and fluxes.csv (and the last step)"};
+
+// ---- [[dem.materials]], [[dem.pairs]] -----------------------------------------------------------
+const core::TextKey material_name_key{"dem.materials[].name", core::required,
+                                      "material name (unique, not \"default\")"};
+const core::NumberKey material_young_key{"dem.materials[].young_modulus",
+                                         core::computed_default("dem.young_modulus"),
+                                         NumberRule::positive(), "Pa", "E"};
+const core::NumberKey material_poisson_key{"dem.materials[].poisson_ratio",
+                                           core::computed_default("dem.poisson_ratio"),
+                                           NumberRule::between(0.0, 0.4999), "", "ν"};
+const core::IntegerListKey material_releases_key{
+    "dem.materials[].releases", 0, 1'000'000'000,
+    "indices (from 0, in file order) of the [[particles.release]] tables made of this material",
+    "none"};
+const core::TextKey pair_first_key{"dem.pairs[].first", "default", "a material of the pair"};
+const core::TextKey pair_second_key{"dem.pairs[].second", "default",
+                                    "the other material (order irrelevant)"};
+const core::NumberKey pair_restitution_key{"dem.pairs[].restitution",
+                                           core::computed_default("dem.restitution"),
+                                           NumberRule::between(0.01, 1.0), "", "e of the pair"};
+const core::NumberKey pair_friction_key{"dem.pairs[].friction",
+                                        core::computed_default("dem.friction"),
+                                        NumberRule::non_negative(), "", "μ of the pair"};
+const core::NumberKey pair_rolling_key{"dem.pairs[].rolling_friction",
+                                       core::computed_default("dem.rolling_friction"),
+                                       NumberRule::non_negative(), "", "μ_r of the pair"};
+
+// ---- [[dem.walls]] ------------------------------------------------------------------------------
+const core::TextKey wall_name_key{"dem.walls[].name", core::computed_default("\"wall<i>\""),
+                                  "name in outputs (impact partner, wear file)"};
+const core::ChoiceKey wall_type_key{"dem.walls[].type", {"plane", "cylinder", "mesh"},
+                                    core::required, "the wall's geometry"};
+const core::TextKey wall_material_key{"dem.walls[].material", "default",
+                                      "material of the wall (a [[dem.materials]] name)"};
+const core::VectorKey wall_velocity_key{
+    "dem.walls[].velocity", Vec3::Zero(), NumberRule::any(), "m/s",
+    "translation velocity V of the prescribed rigid motion (dem runs only: the flow of a "
+    "frozen_flow or coupled run does not see a moving wall)"};
+const core::VectorKey wall_spin_key{
+    "dem.walls[].angular_velocity", Vec3::Zero(), NumberRule::any(), "rad/s",
+    "angular velocity Ω about center (moving with V): x(t) = c0 + V t + R(Ω t)(X − c0) (dem "
+    "runs only)"};
+const core::VectorKey wall_center_key{"dem.walls[].center",
+                                      core::computed_default("point (plane, cylinder), [0, 0, 0]"),
+                                      NumberRule::any(), "m", "c0, the rotation centre at t = 0"};
+const core::VectorKey wall_point_key{"dem.walls[].point", core::required, NumberRule::any(), "m",
+                                     "plane: a point of the plane; cylinder: a point of the axis"};
+const core::VectorKey wall_normal_key{
+    "dem.walls[].normal", core::required, NumberRule::any(), "",
+    "plane: normal (normalized on input, ≠ 0) pointing to the particles' side"};
+const core::VectorKey wall_axis_key{"dem.walls[].axis", core::required, NumberRule::any(), "",
+                                    "cylinder: axis direction (≠ 0)"};
+const core::NumberKey wall_radius_key{"dem.walls[].radius", core::required,
+                                      NumberRule::positive(), "m", "cylinder: R_c"};
+const core::FlagKey wall_inside_key{"dem.walls[].inside", true,
+                                    "cylinder: particles inside (drum, pipe); false: outside"};
+const core::NumberKey wall_axial_min_key{"dem.walls[].axial_min",
+                                         core::computed_default("unbounded"), NumberRule::any(),
+                                         "m", "cylinder: extent along the axis from point"};
+const core::NumberKey wall_axial_max_key{"dem.walls[].axial_max",
+                                         core::computed_default("unbounded"), NumberRule::any(),
+                                         "m", "cylinder: extent along the axis from point"};
+const core::FileKey wall_file_key{
+    "dem.walls[].file",
+    "mesh: gmsh .msh file (relative to the case file): a surface mesh, or a volume mesh with "
+    "boundary"};
+const core::TextKey wall_boundary_key{
+    "dem.walls[].boundary", "", "mesh: physical group of faces; \"\" for a surface mesh"};
+const core::FlagKey wall_wear_key{
+    "dem.walls[].wear", false,
+    "mesh: accumulate impact wear (thesis Eq. A.3) and write wear_<name>.vtu"};
+
+// ---- [[dem.flux]] ---------------------------------------------------------------------------------
+const core::TextKey flux_name_key{"dem.flux[].name", core::computed_default("\"flux<i>\""),
+                                  "name in fluxes.csv / fluxes.h5"};
+const core::ChoiceKey flux_type_key{"dem.flux[].type", {"rectangle", "mesh"}, "rectangle",
+                                    "the surface's geometry"};
+const core::VectorKey flux_center_key{"dem.flux[].center", core::required, NumberRule::any(), "m",
+                                      "rectangle: centre c"};
+const core::VectorKey flux_u_key{"dem.flux[].half_u", core::required, NumberRule::any(), "m",
+                                 "rectangle: edge half-vector u"};
+const core::VectorKey flux_v_key{"dem.flux[].half_v", core::required, NumberRule::any(), "m",
+                                 "rectangle: edge half-vector v (not parallel to u); normal u × v"};
+const core::FileKey flux_file_key{"dem.flux[].file",
+                                  "mesh: gmsh .msh file; normal by the right-hand rule of each "
+                                  "triangle"};
+const core::TextKey flux_boundary_key{"dem.flux[].boundary", "",
+                                      "mesh: physical group of faces; \"\": all triangles"};
+
+dem::Material read_base_material(io::CaseFile& c) {
   dem::Material m;
-  m.name = name;
-  m.young_modulus = fallback ? c.number(key + ".young_modulus", fallback->young_modulus,
-                                        NumberRule::positive(), "Pa")
-                             : c.number(key + ".young_modulus", NumberRule::positive(), "Pa");
-  m.poisson_ratio = c.number(key + ".poisson_ratio", fallback ? fallback->poisson_ratio : 0.3,
-                             NumberRule::between(0.0, 0.4999), "");
+  m.name = "default";
+  m.young_modulus = c.get(young_key);
+  m.poisson_ratio = c.get(poisson_key);
   return m;
 }
 
-dem::PairProperties read_pair(io::CaseFile& c, const std::string& key,
-                              const dem::PairProperties& fallback) {
+dem::Material read_material(io::CaseFile& c, std::size_t i, const std::string& name,
+                            const dem::Material& base) {
+  dem::Material m;
+  m.name = name;
+  m.young_modulus = c.get(material_young_key.at(i), base.young_modulus);
+  m.poisson_ratio = c.get(material_poisson_key.at(i), base.poisson_ratio);
+  return m;
+}
+
+dem::PairProperties read_base_pair(io::CaseFile& c) {
   dem::PairProperties p;
-  p.restitution =
-      c.number(key + ".restitution", fallback.restitution, NumberRule::between(0.01, 1.0));
-  p.friction = c.number(key + ".friction", fallback.friction, NumberRule::non_negative());
-  p.rolling_friction =
-      c.number(key + ".rolling_friction", fallback.rolling_friction, NumberRule::non_negative());
+  p.restitution = c.get(restitution_key);
+  p.friction = c.get(friction_key);
+  p.rolling_friction = c.get(rolling_key);
   return p;
 }
 
-int material_index(io::CaseFile& c, const std::string& key, const dem::MaterialTable& table,
-                   int fallback) {
-  if (!c.has(key)) {
-    (void)c.text(key, table.material(fallback).name);  // records the default
-    return fallback;
-  }
-  const std::string name = c.text(key);
+dem::PairProperties read_pair(io::CaseFile& c, std::size_t i, const dem::PairProperties& base) {
+  dem::PairProperties p;
+  p.restitution = c.get(pair_restitution_key.at(i), base.restitution);
+  p.friction = c.get(pair_friction_key.at(i), base.friction);
+  p.rolling_friction = c.get(pair_rolling_key.at(i), base.rolling_friction);
+  return p;
+}
+
+int material_index(io::CaseFile& c, const core::TextKey& key, const dem::MaterialTable& table) {
+  const std::string name = c.get(key);
   const int m = table.find(name);
   if (m < 0) {
     std::vector<std::string> names;
     for (int i = 0; i < table.size(); ++i) names.push_back(table.material(i).name);
-    c.fail(key, fmt::format("unknown material '{}' (materials: {})", name, fmt::join(names, ", ")));
+    c.fail(key.key,
+           fmt::format("unknown material '{}' (materials: {})", name, fmt::join(names, ", ")));
   }
   return m;
 }
 
-void read_motion(io::CaseFile& c, const std::string& key, dem::Wall& w, const Vec3& centre) {
-  w.motion.velocity = c.vector3(key + ".velocity", Vec3::Zero(), NumberRule::any(), "m/s");
-  w.motion.angular_velocity =
-      c.vector3(key + ".angular_velocity", Vec3::Zero(), NumberRule::any(), "rad/s");
-  w.motion.center = c.vector3(key + ".center", centre, NumberRule::any(), "m");
+void read_motion(io::CaseFile& c, std::size_t i, dem::Wall& w, const Vec3& centre) {
+  w.motion.velocity = c.get(wall_velocity_key.at(i));
+  w.motion.angular_velocity = c.get(wall_spin_key.at(i));
+  w.motion.center = c.get(wall_center_key.at(i), centre);
 }
 
-dem::Wall read_wall(io::CaseFile& c, const std::string& key, const dem::MaterialTable& table) {
-  constexpr std::array<std::string_view, 3> kTypes{"plane", "cylinder", "mesh"};
-  const std::string type = c.choice(key + ".type", kTypes);
+dem::Wall read_wall(io::CaseFile& c, std::size_t i, const dem::MaterialTable& table) {
+  const std::string type = c.get(wall_type_key.at(i));
   dem::Wall w;
   if (type == "plane") {
-    const Vec3 point = c.vector3(key + ".point", NumberRule::any(), "m");
-    const Vec3 normal = c.vector3(key + ".normal", NumberRule::any(), "");
-    if (!(normal.norm() > 0)) c.fail(key + ".normal", "the normal must not be zero");
+    const Vec3 point = c.get(wall_point_key.at(i));
+    const Vec3 normal = c.get(wall_normal_key.at(i));
+    if (!(normal.norm() > 0)) c.fail(wall_normal_key.at(i).key, "the normal must not be zero");
     w = dem::Wall::plane(point, normal);
-    read_motion(c, key, w, point);
+    read_motion(c, i, w, point);
   } else if (type == "cylinder") {
-    const Vec3 point = c.vector3(key + ".point", NumberRule::any(), "m");
-    const Vec3 axis = c.vector3(key + ".axis", NumberRule::any(), "");
-    if (!(axis.norm() > 0)) c.fail(key + ".axis", "the axis must not be zero");
-    const double radius = c.number(key + ".radius", NumberRule::positive(), "m");
-    w = dem::Wall::cylinder(point, axis, radius, c.flag(key + ".inside", true));
-    if (c.has(key + ".axial_min"))
-      w.axial_min = c.number(key + ".axial_min", NumberRule::any(), "m");
-    if (c.has(key + ".axial_max"))
-      w.axial_max = c.number(key + ".axial_max", NumberRule::any(), "m");
-    read_motion(c, key, w, point);
+    const Vec3 point = c.get(wall_point_key.at(i));
+    const Vec3 axis = c.get(wall_axis_key.at(i));
+    if (!(axis.norm() > 0)) c.fail(wall_axis_key.at(i).key, "the axis must not be zero");
+    const double radius = c.get(wall_radius_key.at(i));
+    w = dem::Wall::cylinder(point, axis, radius, c.get(wall_inside_key.at(i)));
+    if (const auto lo = c.get_optional(wall_axial_min_key.at(i))) w.axial_min = *lo;
+    if (const auto hi = c.get_optional(wall_axial_max_key.at(i))) w.axial_max = *hi;
+    read_motion(c, i, w, point);
   } else {
-    const std::filesystem::path file = c.file_path(key + ".file");
-    const std::string boundary = c.text(key + ".boundary", "");
+    const std::filesystem::path file = c.get(wall_file_key.at(i));
+    const std::string boundary = c.get(wall_boundary_key.at(i));
     try {
       w = dem::Wall::triangles(
           std::make_shared<dem::TriangleSurface>(dem::TriangleSurface::from_gmsh(file, boundary)));
     } catch (const core::InputError& e) {
-      c.fail(key + ".file", e.what());
+      c.fail(wall_file_key.at(i).key, e.what());
     }
-    w.record_wear = c.flag(key + ".wear", false);
-    read_motion(c, key, w, Vec3::Zero());
+    w.record_wear = c.get(wall_wear_key.at(i));
+    read_motion(c, i, w, Vec3::Zero());
   }
-  w.material = material_index(c, key + ".material", table, 0);
+  w.material = material_index(c, wall_material_key.at(i), table);
   return w;
 }
 
+void read_flux(io::CaseFile& c, std::size_t i, dem::FluxCounter& fluxes) {
+  const std::string name = c.get(flux_name_key.at(i), fmt::format("flux{}", i));
+  const std::string type = c.get(flux_type_key.at(i));
+  if (type == "rectangle") {
+    const Vec3 centre = c.get(flux_center_key.at(i));
+    const Vec3 u = c.get(flux_u_key.at(i));
+    const Vec3 v = c.get(flux_v_key.at(i));
+    if (!(u.cross(v).norm() > 0)) {
+      c.fail(flux_v_key.at(i).key, "half_u and half_v must not be parallel");
+    }
+    fluxes.add_surface(name, dem::rectangle_surface(centre, u, v));
+  } else {
+    const std::filesystem::path file = c.get(flux_file_key.at(i));
+    try {
+      fluxes.add_surface(name, std::make_shared<dem::TriangleSurface>(dem::TriangleSurface::from_gmsh(
+                                   file, c.get(flux_boundary_key.at(i)))));
+    } catch (const core::InputError& e) {
+      c.fail(flux_file_key.at(i).key, e.what());
+    }
+  }
+}
+
 }  // namespace
+
+const core::KeyGroup& dem_key_group() {
+  static const core::KeyGroup group = [] {
+    core::KeyGroup g{
+        "dem",
+        "[dem]: discrete-element contacts between the particles and with walls (thesis App. A), "
+        "the default material \"default\" and the DEM records",
+        {contact_key.spec(), young_key.spec(), poisson_key.spec(), restitution_key.spec(),
+         friction_key.spec(), rolling_key.spec(), tangential_damping_key.spec()}};
+    dem::ContactLaws::for_each([&](auto law) {
+      for (core::KeySpec& k : decltype(law)::parameter_keys()) g.keys.push_back(std::move(k));
+    });
+    for (const core::KeySpec& k :
+         {particle_contacts_key.spec(), skin_key.spec(), max_impact_key.spec(),
+          steps_per_contact_key.spec(), safety_key.spec(), overlap_key.spec(),
+          analytic_key.spec(), analytic_every_key.spec(), summary_key.spec()}) {
+      g.keys.push_back(k);
+    }
+    return g;
+  }();
+  return group;
+}
+
+const core::KeyGroup& dem_materials_key_group() {
+  static const core::KeyGroup group{
+      "dem_materials",
+      "[[dem.materials]] (further materials; particles use \"default\" unless their release is "
+      "listed) and [[dem.pairs]] (properties of a material pair)",
+      {material_name_key.spec(), material_young_key.spec(), material_poisson_key.spec(),
+       material_releases_key.spec(), pair_first_key.spec(), pair_second_key.spec(),
+       pair_restitution_key.spec(), pair_friction_key.spec(), pair_rolling_key.spec()}};
+  return group;
+}
+
+const core::KeyGroup& dem_walls_key_group() {
+  static const core::KeyGroup group{
+      "dem_walls",
+      "[[dem.walls]]: walls of the contact model (a plane, a cylinder or a triangulated mesh)",
+      {wall_name_key.spec(), wall_type_key.spec(), wall_material_key.spec(),
+       wall_velocity_key.spec(), wall_spin_key.spec(), wall_center_key.spec(),
+       wall_point_key.spec(), wall_normal_key.spec(), wall_axis_key.spec(),
+       wall_radius_key.spec(), wall_inside_key.spec(), wall_axial_min_key.spec(),
+       wall_axial_max_key.spec(), wall_file_key.spec(), wall_boundary_key.spec(),
+       wall_wear_key.spec()}};
+  return group;
+}
+
+const core::KeyGroup& dem_flux_key_group() {
+  static const core::KeyGroup group{
+      "dem_flux",
+      "[[dem.flux]]: flux surfaces (thesis §A.4.2) that count the particles crossing them, +1 "
+      "along the normal, −1 against it",
+      {flux_name_key.spec(), flux_type_key.spec(), flux_center_key.spec(), flux_u_key.spec(),
+       flux_v_key.spec(), flux_file_key.spec(), flux_boundary_key.spec()}};
+  return group;
+}
 
 std::unique_ptr<DemCase> read_dem_case(io::CaseFile& c, const particles::MreModel& model) {
   if (c.kind("dem") != io::ValueKind::table) return nullptr;
@@ -110,96 +333,64 @@ std::unique_ptr<DemCase> read_dem_case(io::CaseFile& c, const particles::MreMode
   // Materials: [dem] itself is the particles' default material "default"; more in
   // [[dem.materials]], pair properties in [[dem.pairs]].
   dem::MaterialTable table;
-  const dem::Material base = read_material(c, "dem", "default", nullptr);
-  const dem::PairProperties base_pair = read_pair(c, "dem", dem::PairProperties{});
+  const dem::Material base = read_base_material(c);
+  const dem::PairProperties base_pair = read_base_pair(c);
   table.add(base, base_pair);
   for (std::size_t i = 0; i < c.table_count("dem.materials"); ++i) {
-    const std::string key = fmt::format("dem.materials[{}]", i);
-    const std::string name = c.text(key + ".name");
+    const std::string name = c.get(material_name_key.at(i));
     if (table.find(name) >= 0)
-      c.fail(key + ".name", fmt::format("material '{}' is defined twice", name));
-    table.add(read_material(c, key, name, &base), base_pair);
+      c.fail(material_name_key.at(i).key, fmt::format("material '{}' is defined twice", name));
+    table.add(read_material(c, i, name, base), base_pair);
   }
   for (std::size_t i = 0; i < c.table_count("dem.pairs"); ++i) {
-    const std::string key = fmt::format("dem.pairs[{}]", i);
-    const int a = material_index(c, key + ".first", table, 0);
-    const int b = material_index(c, key + ".second", table, 0);
-    table.set_pair(a, b, read_pair(c, key, base_pair));
+    const int a = material_index(c, pair_first_key.at(i), table);
+    const int b = material_index(c, pair_second_key.at(i), table);
+    table.set_pair(a, b, read_pair(c, i, base_pair));
   }
 
   dem::ContactModelSettings settings;
-  settings.contact.law =
-      read_choice(c, "dem.contact", dem::ContactLaw::hertz_mindlin, dem::contact_law_names);
-  settings.contact.tangential_damping = c.flag("dem.tangential_damping", true);
-  if (settings.contact.law == dem::ContactLaw::linear) {
-    settings.contact.normal_stiffness =
-        c.number("dem.normal_stiffness", NumberRule::positive(), "N/m");
-    settings.contact.tangential_stiffness_ratio =
-        c.number("dem.tangential_stiffness_ratio", 2.0 / 7.0, NumberRule::positive());
-  }
-  settings.particle_contacts = c.flag("dem.particle_contacts", true);
-  settings.skin = c.number("dem.skin", 0.0, NumberRule::non_negative(), "m");
+  settings.contact.law = c.get_model<dem::ContactLaws>(contact_key, "contact law");
+  settings.contact.tangential_damping = c.get(tangential_damping_key);
+  settings.contact.law.visit(
+      [&](auto law) { decltype(law)::read_parameters(c, settings.contact); });
+  settings.particle_contacts = c.get(particle_contacts_key);
+  settings.skin = c.get(skin_key, 0.0);
   // The engine treats the added mass implicitly: the contact sees m_p + m_f/2 (Eq. A.2).
   settings.added_mass_density = model.forces.added_mass ? 0.5 * model.fluid.density : 0.0;
 
-  dem->max_impact_speed = c.number("dem.max_impact_speed", NumberRule::positive(), "m/s");
-  dem->rule.steps_per_contact =
-      static_cast<int>(c.integer("dem.steps_per_contact", 20, 15, 100000));
-  dem->rule.safety_factor = c.number("dem.safety_factor", 0.8, NumberRule::between(0.01, 1.0));
-  dem->overlap_tolerance = c.number("dem.overlap_tolerance", 0.01, NumberRule::between(0.0, 1.0));
-  dem->summary_every = c.integer("dem.output.summary", 100, 1, 1'000'000'000);
+  dem->max_impact_speed = c.get(max_impact_key);
+  dem->rule.steps_per_contact = static_cast<int>(c.get(steps_per_contact_key));
+  dem->rule.safety_factor = c.get(safety_key);
+  dem->overlap_tolerance = c.get(overlap_key);
+  dem->summary_every = c.get(summary_key);
 
   // Materials of the releases: [[dem.materials]] releases = [indices of [[particles.release]]].
   const std::size_t releases = c.table_count("particles.release");
   dem->release_materials.assign(releases, 0);
   for (std::size_t i = 0; i < c.table_count("dem.materials"); ++i) {
-    const std::string key = fmt::format("dem.materials[{}].releases", i);
-    if (!c.has(key)) continue;
-    for (long long r : c.integer_list(key, 0, static_cast<long long>(releases) - 1)) {
+    core::IntegerListKey key = material_releases_key.at(i);
+    if (!c.has(key.key)) continue;
+    key.max = static_cast<long long>(releases) - 1;
+    for (long long r : c.get(key)) {
       dem->release_materials[static_cast<std::size_t>(r)] = static_cast<int>(i) + 1;
     }
   }
 
   // Analytic particles (thesis §A.4.1).
-  if (c.has("dem.analytic_particles")) {
-    dem->analytic_ids = c.integer_list("dem.analytic_particles", 0, 1LL << 62);
-  }
-  dem->analytic_every = c.integer("dem.analytic_every", 0, 0, 1'000'000'000);
+  if (c.has(analytic_key.key)) dem->analytic_ids = c.get(analytic_key);
+  dem->analytic_every = c.get(analytic_every_key);
 
   // Walls and flux surfaces need the materials, then the model.
   std::vector<dem::Wall> walls;
   for (std::size_t i = 0; i < c.table_count("dem.walls"); ++i) {
-    const std::string key = fmt::format("dem.walls[{}]", i);
-    walls.push_back(read_wall(c, key, table));
-    walls.back().name = c.text(key + ".name", fmt::format("wall{}", i));
+    walls.push_back(read_wall(c, i, table));
+    walls.back().name = c.get(wall_name_key.at(i), fmt::format("wall{}", i));
   }
-  for (std::size_t i = 0; i < c.table_count("dem.flux"); ++i) {
-    const std::string key = fmt::format("dem.flux[{}]", i);
-    const std::string name = c.text(key + ".name", fmt::format("flux{}", i));
-    constexpr std::array<std::string_view, 2> kTypes{"rectangle", "mesh"};
-    const std::string type = c.choice(key + ".type", "rectangle", kTypes);
-    if (type == "rectangle") {
-      const Vec3 centre = c.vector3(key + ".center", NumberRule::any(), "m");
-      const Vec3 u = c.vector3(key + ".half_u", NumberRule::any(), "m");
-      const Vec3 v = c.vector3(key + ".half_v", NumberRule::any(), "m");
-      if (!(u.cross(v).norm() > 0))
-        c.fail(key + ".half_v", "half_u and half_v must not be parallel");
-      dem->fluxes.add_surface(name, dem::rectangle_surface(centre, u, v));
-    } else {
-      const std::filesystem::path file = c.file_path(key + ".file");
-      try {
-        dem->fluxes.add_surface(
-            name, std::make_shared<dem::TriangleSurface>(
-                      dem::TriangleSurface::from_gmsh(file, c.text(key + ".boundary", ""))));
-      } catch (const core::InputError& e) {
-        c.fail(key + ".file", e.what());
-      }
-    }
-  }
+  for (std::size_t i = 0; i < c.table_count("dem.flux"); ++i) read_flux(c, i, dem->fluxes);
   try {
     dem->model = std::make_unique<dem::ContactModel>(table, settings);
   } catch (const std::invalid_argument& e) {
-    c.fail("dem.restitution", e.what());
+    c.fail(restitution_key.key, e.what());
   }
   for (dem::Wall& w : walls) dem->model->add_wall(std::move(w));
   return dem;

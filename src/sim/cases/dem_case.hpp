@@ -39,6 +39,12 @@ struct DemCase {
   std::vector<std::pair<std::string, std::size_t>> store_releases;
 };
 
+// The key groups (docs/case-reference/dem.md, `riley keys`).
+const core::KeyGroup& dem_key_group();
+const core::KeyGroup& dem_materials_key_group();
+const core::KeyGroup& dem_walls_key_group();
+const core::KeyGroup& dem_flux_key_group();
+
 // Reads [dem] for particles of `model`; nullptr when the case has none. Throws
 // core::InputError naming the key.
 std::unique_ptr<DemCase> read_dem_case(io::CaseFile& c, const particles::MreModel& model);

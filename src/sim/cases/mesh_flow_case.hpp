@@ -23,4 +23,8 @@ std::unique_ptr<recovery::Recovery> read_recovery(io::CaseFile& c, const mesh::M
 coupling::NodalFlowState read_flow_state(io::CaseFile& c, const mesh::Mesh& mesh,
                                          const particles::MreModel& model);
 
+// The key groups (docs/case-reference/coupling.md, `riley keys`).
+const core::KeyGroup& recovery_key_group();
+const core::KeyGroup& tracking_mesh_key_group();
+
 }  // namespace riley::sim

@@ -32,9 +32,28 @@ ParticleCase read_particle_case(io::CaseFile& c);
 particles::ForceModel read_forces(io::CaseFile& c);
 history::Settings read_history(io::CaseFile& c, double time_step);
 
-// The points of a release lattice `key` = { min = [x, y, z], max = [x, y, z], counts = [nx, ny, nz]
-// }: the centres of nx × ny × nz equal cells spanning [min, max] (m).
-std::vector<Vec3> lattice_points(io::CaseFile& c, const std::string& key);
+// The positions of [[particles.release]] number `r`: its `positions`, or the points of its
+// `lattice` (exactly one of them; refused otherwise), and the key they come from (for messages).
+std::vector<Vec3> release_positions(io::CaseFile& c, std::size_t r);
+std::string release_positions_key(const io::CaseFile& c, std::size_t r);
+
+// The points of the lattice of [[particles.release]] number `release`: lattice = { min = [x, y, z],
+// max = [x, y, z], counts = [nx, ny, nz] }, the centres of nx × ny × nz equal cells spanning
+// [min, max] (m).
+std::vector<Vec3> lattice_points(io::CaseFile& c, std::size_t release);
+// The keys of a release's positions and lattice (for the groups of the other run types).
+std::vector<core::KeySpec> lattice_key_specs();
+
+// A key that is "fluid" (the default: of_fluid stays true) or a vector (of_fluid = false).
+void read_fluid_or_vector(io::CaseFile& c, const core::OtherKey& key, bool& of_fluid,
+                          Vec3& value);
+
+// The key groups of the particle keys (docs/case-reference.md, `riley keys`).
+const core::KeyGroup& forces_key_group();
+const core::KeyGroup& history_key_group();
+const core::KeyGroup& particle_key_group();
+const core::KeyGroup& particle_output_key_group();
+const core::ChoiceKey& flow_type_key();  // fluid.flow.type (flow_case.cpp)
 
 // The analytic flow of [fluid.flow].
 std::unique_ptr<flows::FlowField> read_flow(io::CaseFile& c,

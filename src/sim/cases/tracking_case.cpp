@@ -6,81 +6,130 @@
 #include <array>
 #include <limits>
 
-#include "sim/cases/named_choice.hpp"
 #include "sim/cases/particle_case.hpp"
 #include "coupling/mesh_walls.hpp"
 #include "particles/drag_time_scale.hpp"
 
 namespace riley::sim {
 
-using io::NumberRule;
+using core::NumberRule;
 
 namespace {
 
-constexpr std::array<std::string_view, 3> kRoles{"inlet", "outlet", "wall"};  // BoundaryRole order
+// ---- [[injection]] ------------------------------------------------------------------------------
+const core::TextKey injection_boundary_key{"injection[].boundary", core::required,
+                                           "an inlet boundary"};
+const core::ChoiceKey pattern_key{
+    "injection[].pattern", core::names_of(coupling::injection_patterns.names), "grid",
+    "\"grid\": points of a square grid (centred on the inlet's centroid) in a flat inlet; "
+    "\"random\": uniform over the inlet's area"};
+const core::NumberKey spacing_key{"injection[].spacing", core::required, NumberRule::positive(),
+                                  "m", "grid spacing (required for the grid pattern)"};
+const core::NumberKey rate_key{"injection[].rate", core::required, NumberRule::positive(), "1/s",
+                               "particles per second, fractions carried to the next injection "
+                               "(required for the random pattern)"};
+const core::NumberKey wall_gap_key{"injection[].wall_gap", 0.0, NumberRule::non_negative(), "m",
+                                   "least distance of an injection point from the inlet's rim"};
+const core::NumberKey injection_start_key{"injection[].start",
+                                          core::computed_default("time.start"), NumberRule::any(),
+                                          "s", "injections at start, start + interval, … < end"};
+const core::NumberKey injection_end_key{"injection[].end", core::computed_default("time.end"),
+                                        NumberRule::any(), "s", "no injection at or after it"};
+const core::NumberKey interval_key{"injection[].interval", 0.0, NumberRule::non_negative(), "s",
+                                   "time between injections; 0: one injection at start"};
+const core::ChoiceKey size_key{
+    "injection[].size", core::names_of(coupling::size_distributions.names), "constant",
+    "\"constant\" (radius), \"uniform\" (min_radius, max_radius), \"lognormal\" (median "
+    "radius, geometric_std > 1)"};
+const core::NumberKey injection_radius_key{"injection[].radius", core::required,
+                                           NumberRule::positive(), "m",
+                                           "a (constant) or the median radius (lognormal)"};
+const core::NumberKey geometric_std_key{"injection[].geometric_std", core::required,
+                                        NumberRule::positive(), "",
+                                        "geometric standard deviation of a lognormal size (> 1)"};
+const core::NumberKey min_radius_key{"injection[].min_radius", core::required,
+                                     NumberRule::positive(), "m", "smallest radius (uniform)"};
+const core::NumberKey max_radius_key{"injection[].max_radius", core::required,
+                                     NumberRule::positive(), "m", "largest radius (uniform)"};
+const core::NumberKey injection_density_key{"injection[].density", core::required,
+                                            NumberRule::positive(), "kg/m^3", "ρ_p"};
+const core::OtherKey injection_velocity_key{
+    "injection[].velocity", core::KeyType::vector_or_table, "m/s", "\"fluid\"",
+    "\"fluid\" or [x, y, z]", "initial velocity: the fluid's, or the vector"};
+const core::IntegerKey seed_key{"injection[].seed", 1, 0, 1'000'000'000'000LL, "",
+                                "seed of the random pattern and sizes"};
+
+// ---- [[particles.release]] of tracked particles ---------------------------------------------
+const core::NumberKey tracked_radius_key{"particles.release[].radius", core::required,
+                                         NumberRule::positive(), "m", "a"};
+const core::NumberKey tracked_density_key{"particles.release[].density", core::required,
+                                          NumberRule::positive(), "kg/m^3", "ρ_p"};
+const core::NumberKey tracked_time_key{"particles.release[].time",
+                                       core::computed_default("time.start"), NumberRule::any(),
+                                       "s", "release time"};
+
+// ---- [boundaries], particles.walls, [output] ----------------------------------------------------
+const core::ChoiceKey role_key{
+    "boundaries.<name>", core::names_of(coupling::boundary_roles.names), core::required,
+    "the role of every named boundary of the mesh: a particle whose centre leaves through an "
+    "inlet or outlet has exited there, through a wall it is deposited there"};
+const core::ChoiceKey walls_key{
+    "particles.walls", {"deposit", "contact"}, "deposit",
+    "\"deposit\": a particle is captured when its centre reaches a wall; \"contact\": the "
+    "mesh's wall boundaries are DEM walls with the contact law and material of [dem] (then "
+    "required)"};
+const core::IntegerKey counts_key{"output.counts", 10, 0, 1'000'000'000, "particle steps",
+                                  "steps between rows of fates.csv (0: first and last only)"};
+const core::IntegerKey tracked_vtp_key{"output.vtp", 100, 0, 1'000'000'000, "particle steps",
+                                       "steps between particle VTP files (particles.pvd; 0: none)"};
 
 coupling::InjectionSpec read_injection(io::CaseFile& c, std::size_t index, double start,
                                        double end) {
-  const std::string key = fmt::format("injection[{}]", index);
   coupling::InjectionSpec s;
-  s.where = c.where(key + ".boundary");
-  s.boundary = c.text(key + ".boundary");
-  constexpr std::array<std::string_view, 2> kPatterns{"grid", "random"};
-  s.pattern = read_choice(c, key + ".pattern", coupling::InjectionPattern::grid, kPatterns);
+  s.where = c.where(injection_boundary_key.at(index).key);
+  s.boundary = c.get(injection_boundary_key.at(index));
+  s.pattern = c.get(pattern_key.at(index), coupling::injection_patterns);
   if (s.pattern == coupling::InjectionPattern::grid) {
-    s.spacing = c.number(key + ".spacing", NumberRule::positive(), "m");
+    s.spacing = c.get(spacing_key.at(index));
   } else {
-    s.rate = c.number(key + ".rate", NumberRule::positive(), "1/s");
+    s.rate = c.get(rate_key.at(index));
   }
-  s.wall_gap = c.number(key + ".wall_gap", 0.0, NumberRule::non_negative(), "m");
-  s.start_time = c.number(key + ".start", start, NumberRule::any(), "s");
-  s.end_time = c.number(key + ".end", end, NumberRule::any(), "s");
-  s.interval = c.number(key + ".interval", 0.0, NumberRule::non_negative(), "s");
-  constexpr std::array<std::string_view, 3> kSizes{"constant", "uniform", "lognormal"};
-  s.size.distribution = read_choice(c, key + ".size", coupling::SizeDistribution::constant, kSizes);
+  s.wall_gap = c.get(wall_gap_key.at(index));
+  s.start_time = c.get(injection_start_key.at(index), start);
+  s.end_time = c.get(injection_end_key.at(index), end);
+  s.interval = c.get(interval_key.at(index));
+  s.size.distribution = c.get(size_key.at(index), coupling::size_distributions);
   switch (s.size.distribution) {
     case coupling::SizeDistribution::constant:
     case coupling::SizeDistribution::lognormal:
-      s.size.radius = c.number(key + ".radius", NumberRule::positive(), "m");
+      s.size.radius = c.get(injection_radius_key.at(index));
       if (s.size.distribution == coupling::SizeDistribution::lognormal) {
-        s.size.geometric_std = c.number(key + ".geometric_std", NumberRule::positive());
-        if (s.size.geometric_std <= 1) c.fail(key + ".geometric_std", "must be > 1");
+        s.size.geometric_std = c.get(geometric_std_key.at(index));
+        if (s.size.geometric_std <= 1) c.fail(geometric_std_key.at(index).key, "must be > 1");
       }
       break;
     case coupling::SizeDistribution::uniform:
-      s.size.min_radius = c.number(key + ".min_radius", NumberRule::positive(), "m");
-      s.size.max_radius = c.number(key + ".max_radius", NumberRule::positive(), "m");
+      s.size.min_radius = c.get(min_radius_key.at(index));
+      s.size.max_radius = c.get(max_radius_key.at(index));
       if (s.size.max_radius < s.size.min_radius)
-        c.fail(key + ".max_radius", "must be >= min_radius");
+        c.fail(max_radius_key.at(index).key, "must be >= min_radius");
       s.size.radius = s.size.max_radius;
       break;
   }
-  s.density = c.number(key + ".density", NumberRule::positive(), "kg/m^3");
-  if (c.kind(key + ".velocity") == io::ValueKind::array) {
-    s.velocity_of_fluid = false;
-    s.velocity = c.vector3(key + ".velocity", NumberRule::any(), "m/s");
-  } else {
-    constexpr std::array<std::string_view, 1> kFluid{"fluid"};
-    c.choice(key + ".velocity", "fluid", kFluid);
-  }
-  s.seed = static_cast<std::uint64_t>(c.integer(key + ".seed", 1, 0, 1'000'000'000'000LL));
+  s.density = c.get(injection_density_key.at(index));
+  read_fluid_or_vector(c, injection_velocity_key.at(index), s.velocity_of_fluid, s.velocity);
+  s.seed = static_cast<std::uint64_t>(c.get(seed_key.at(index)));
   return s;
 }
 
 std::vector<particles::Release> read_point_releases(io::CaseFile& c, double start) {
   std::vector<particles::Release> releases;
   for (std::size_t r = 0; r < c.table_count("particles.release"); ++r) {
-    const std::string key = fmt::format("particles.release[{}]", r);
     particles::Release release;
-    const bool has_positions = c.has(key + ".positions");
-    if (has_positions == c.has(key + ".lattice")) {
-      c.fail(key, "give either `positions = [[x, y, z], ...]` or a `lattice` (not both)");
-    }
-    release.positions = has_positions ? c.vector3_list(key + ".positions", NumberRule::any(), "m")
-                                      : lattice_points(c, key + ".lattice");
-    release.radius = c.number(key + ".radius", NumberRule::positive(), "m");
-    release.density = c.number(key + ".density", NumberRule::positive(), "kg/m^3");
-    release.time = c.number(key + ".time", start, NumberRule::any(), "s");
+    release.positions = release_positions(c, r);
+    release.radius = c.get(tracked_radius_key.at(r));
+    release.density = c.get(tracked_density_key.at(r));
+    release.time = c.get(tracked_time_key.at(r), start);
     releases.push_back(std::move(release));
   }
   return releases;
@@ -130,8 +179,7 @@ void refuse_moving_walls(const io::CaseFile& c, const DemCase& dem, std::string_
 }  // namespace
 
 bool read_contact_walls(io::CaseFile& c) {
-  constexpr std::array<std::string_view, 2> kWalls{"deposit", "contact"};
-  const bool contact = c.choice("particles.walls", "deposit", kWalls) == "contact";
+  const bool contact = c.get(walls_key) == "contact";
   if (contact && c.kind("dem") != io::ValueKind::table) {
     c.fail("particles.walls",
            "\"contact\" needs a [dem] table with the contact law and its parameters "
@@ -147,7 +195,7 @@ std::vector<coupling::BoundarySpec> read_boundary_roles(io::CaseFile& c, bool co
     const std::string key = "boundaries." + name;
     coupling::BoundarySpec b;
     b.name = name;
-    b.role = read_choice(c, key, coupling::BoundaryRole::wall, kRoles);
+    b.role = c.get(role_key.at(name), coupling::boundary_roles);
     b.interaction = contact_walls && b.role == coupling::BoundaryRole::wall
                         ? coupling::WallInteraction::contact
                         : coupling::WallInteraction::deposit;
@@ -172,8 +220,7 @@ std::unique_ptr<DemCase> add_tracked_particles(io::CaseFile& c, coupling::Partic
   std::vector<particles::Release> all;
   std::vector<std::string> keys;  // where each release comes from, for messages
   for (std::size_t r = 0; const particles::Release& release : read_point_releases(c, start)) {
-    const std::string key = fmt::format("particles.release[{}]", r++);
-    keys.push_back(c.has(key + ".positions") ? key + ".positions" : key + ".lattice");
+    keys.push_back(release_positions_key(c, r++));
     tracker.add_release(release, c.where(keys.back()));
     all.push_back(release);
   }
@@ -200,6 +247,40 @@ std::unique_ptr<DemCase> add_tracked_particles(io::CaseFile& c, coupling::Partic
     tracker.set_contacts(dem->model.get(), dem->model->settings().particle_contacts);
   }
   return dem;
+}
+
+TrackingOutputSettings read_tracking_outputs(io::CaseFile& c) {
+  return TrackingOutputSettings{c.get(counts_key), c.get(tracked_vtp_key)};
+}
+
+const core::KeyGroup& tracking_key_group() {
+  static const core::KeyGroup group = [] {
+    core::KeyGroup g{"tracking",
+                     "Particles in a flow on a mesh: [boundaries], particles.walls, "
+                     "[[particles.release]] (optional) and [output]",
+                     {role_key.spec(), walls_key.spec()}};
+    for (core::KeySpec& k : lattice_key_specs()) g.keys.push_back(std::move(k));
+    for (const core::KeySpec& k :
+         {tracked_radius_key.spec(), tracked_density_key.spec(), tracked_time_key.spec(),
+          counts_key.spec(), tracked_vtp_key.spec()}) {
+      g.keys.push_back(k);
+    }
+    return g;
+  }();
+  return group;
+}
+
+const core::KeyGroup& injection_key_group() {
+  static const core::KeyGroup group{
+      "injection",
+      "[[injection]] (any number): particles released through a named inlet; every point is "
+      "moved into the domain along the inlet's normal by the particle's radius",
+      {injection_boundary_key.spec(), pattern_key.spec(), spacing_key.spec(), rate_key.spec(),
+       wall_gap_key.spec(), injection_start_key.spec(), injection_end_key.spec(),
+       interval_key.spec(), size_key.spec(), injection_radius_key.spec(),
+       geometric_std_key.spec(), min_radius_key.spec(), max_radius_key.spec(),
+       injection_density_key.spec(), injection_velocity_key.spec(), seed_key.spec()}};
+  return group;
 }
 
 }  // namespace riley::sim

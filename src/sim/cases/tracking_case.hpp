@@ -14,6 +14,7 @@
 #include "coupling/particle_tracker.hpp"
 #include "io/case_file.hpp"
 #include "particles/mre_model.hpp"
+#include "sim/outputs/tracking_outputs.hpp"
 
 namespace riley::sim {
 
@@ -43,5 +44,12 @@ std::unique_ptr<DemCase> add_tracked_particles(io::CaseFile& c, coupling::Partic
                                                double end, double particle_step, bool contact_walls,
                                                std::string_view run_type,
                                                const ParticleStepSource& step_source = {});
+
+// output.counts and output.vtp (in particle steps).
+TrackingOutputSettings read_tracking_outputs(io::CaseFile& c);
+
+// The key groups (docs/case-reference/coupling.md, `riley keys`).
+const core::KeyGroup& tracking_key_group();
+const core::KeyGroup& injection_key_group();
 
 }  // namespace riley::sim

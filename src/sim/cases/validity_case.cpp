@@ -1,6 +1,7 @@
 // The applicability report of thesis Chapter 2 for a particle case: the case (particles, fluid,
 // analytic flow, force selection) and the optional [validity] keys as validity::Input.
 #include "sim/cases/validity_case.hpp"
+#include "sim/case_schema.hpp"
 
 #include <fmt/format.h>
 
@@ -19,82 +20,152 @@
 
 namespace riley::sim {
 
-using io::NumberRule;
+using core::NumberRule;
+
+namespace {
+
+const core::NumberKey velocity_scale_key{
+    "validity.velocity_scale", core::computed_default("the flow's U"), NumberRule::non_negative(),
+    "m/s", "U: velocity scale of the flow near the particles; U/L is the velocity-gradient scale "
+           "(thesis Eq. 2.3)"};
+const core::NumberKey length_scale_key{
+    "validity.length_scale", core::computed_default("the flow's L"), NumberRule::positive(), "m",
+    "L: the smallest scale of the flow the particles see"};
+const core::NumberKey time_scale_key{
+    "validity.time_scale",
+    core::computed_default("the flow's T, or L/U if velocity_scale or length_scale is given"),
+    NumberRule::positive(), "s", "T"};
+const core::NumberKey slip_key{
+    "validity.slip_velocity", core::computed_default("estimated"), NumberRule::non_negative(),
+    "m/s", "W = |u − v| if known; otherwise the larger of the flow-driven drift (thesis Eq. "
+           "2.89/2.97) and the Stokes settling velocity (Eq. 2.76)"};
+const core::ChoiceKey phase_key{
+    "validity.fluid_phase", {"auto", "liquid", "gas"}, "auto",
+    "\"auto\": a gas when ρ_f < 100 kg/m³; rarefaction (Kn) is checked only for gases"};
+const core::NumberKey temperature_key{
+    "validity.temperature", core::computed_default("293.15 (stated in the report)"),
+    NumberRule::positive(), "K",
+    "θ, for Brownian diffusion D = kθ/(6πμa) (Eq. 2.69) and the gas mean free path"};
+const core::NumberKey free_path_key{"validity.mean_free_path",
+                                    core::computed_default("from kinetic theory for a gas"),
+                                    NumberRule::positive(), "m", "λ of the gas, Kn = λ/a (Eq. 2.60)"};
+const ValidityHints kHints{};
+const core::NumberKey gas_pressure_key{
+    "validity.gas_pressure", kHints.gas_pressure, NumberRule::positive(), "Pa",
+    "p, for λ = (μ/p)√(πRθ/2) (thesis footnote to Eq. 2.63) when mean_free_path is absent"};
+const core::NumberKey gas_constant_key{"validity.gas_constant", kHints.gas_constant,
+                                       NumberRule::positive(), "J/(kg K)",
+                                       "specific gas constant R for λ (dry air by default)"};
+const core::NumberKey volume_key{
+    "validity.domain_volume",
+    core::computed_default("the periodic box of a flow periodic in x, y and z; else unknown"),
+    NumberRule::positive(), "m^3", "V, for the solid fraction α_p = Σ N (4/3)πa³ / V"};
+const core::NumberKey kolmogorov_key{
+    "validity.kolmogorov_length", core::computed_default("L"), NumberRule::positive(), "m",
+    "η: smallest (Kolmogorov) length of a turbulent flow, for the clustering settling "
+    "coefficient (Eq. 2.43–2.50)"};
+const core::NumberKey taylor_key{
+    "validity.taylor_microscale", core::computed_default("L"), NumberRule::positive(), "m",
+    "λ_T, for the Faxén estimate of nearly neutrally buoyant particles (Eq. 2.110)"};
+const core::NumberKey integral_length_key{
+    "validity.integral_length", core::computed_default("L"), NumberRule::positive(), "m",
+    "Λ_⊥, lateral integral scale, for flow-driven collisions (Eq. 2.57–2.58)"};
+const core::NumberKey integral_time_key{"validity.integral_time", core::computed_default("T"),
+                                        NumberRule::positive(), "s",
+                                        "eddy turnover time T_Λ; St_Λ = τ_p/T_Λ (Eq. 2.57–2.58)"};
+const core::NumberKey size_spread_key{
+    "validity.size_spread",
+    core::computed_default("range of the case's radii over their mean (0 for one radius)"),
+    NumberRule::non_negative(), "",
+    "ε of Eq. (2.55): range of diameters over the mean diameter, for collisions from "
+    "differential settling"};
+const core::NumberKey shape_key{
+    "validity.shape_deviation", core::computed_default("unknown"), NumberRule::non_negative(), "",
+    "ε_p of Eq. (2.26), r/a = 1 + ε_p f(θ, φ): nonsphericity bound E(F_D) ≤ ε_p (Eq. 2.29)"};
+
+}  // namespace
+
+const core::KeyGroup& validity_key_group() {
+  static const core::KeyGroup group{
+      "validity",
+      "[validity]: what the applicability report (riley check, and the report that opens a "
+      "particles run) cannot read from the case; every key is optional",
+      {velocity_scale_key.spec(), length_scale_key.spec(), time_scale_key.spec(),
+       slip_key.spec(), phase_key.spec(), temperature_key.spec(), free_path_key.spec(),
+       gas_pressure_key.spec(), gas_constant_key.spec(), volume_key.spec(),
+       kolmogorov_key.spec(), taylor_key.spec(), integral_length_key.spec(),
+       integral_time_key.spec(), size_spread_key.spec(), shape_key.spec()}};
+  return group;
+}
 
 ValidityHints read_validity_hints(io::CaseFile& c) {
-  const std::string k = "validity.";
   ValidityHints h;
-  h.velocity_scale = c.optional_number(k + "velocity_scale", NumberRule::non_negative(), "m/s");
-  h.length_scale = c.optional_number(k + "length_scale", NumberRule::positive(), "m");
-  h.time_scale = c.optional_number(k + "time_scale", NumberRule::positive(), "s");
-  h.slip_velocity = c.optional_number(k + "slip_velocity", NumberRule::non_negative(), "m/s");
-  constexpr std::array<std::string_view, 3> kPhases{"auto", "liquid", "gas"};
-  h.fluid_phase = c.choice(k + "fluid_phase", "auto", kPhases);
-  h.temperature = c.optional_number(k + "temperature", NumberRule::positive(), "K");
-  h.mean_free_path = c.optional_number(k + "mean_free_path", NumberRule::positive(), "m");
-  if (c.has(k + "gas_pressure")) {
-    h.gas_pressure = c.number(k + "gas_pressure", NumberRule::positive(), "Pa");
-  }
-  if (c.has(k + "gas_constant")) {
-    h.gas_constant = c.number(k + "gas_constant", NumberRule::positive(), "J/(kg K)");
-  }
-  h.domain_volume = c.optional_number(k + "domain_volume", NumberRule::positive(), "m^3");
-  h.kolmogorov_length = c.optional_number(k + "kolmogorov_length", NumberRule::positive(), "m");
-  h.taylor_microscale = c.optional_number(k + "taylor_microscale", NumberRule::positive(), "m");
-  h.integral_length = c.optional_number(k + "integral_length", NumberRule::positive(), "m");
-  h.integral_time = c.optional_number(k + "integral_time", NumberRule::positive(), "s");
-  h.size_spread = c.optional_number(k + "size_spread", NumberRule::non_negative());
-  h.shape_deviation = c.optional_number(k + "shape_deviation", NumberRule::non_negative());
+  h.velocity_scale = c.get_optional(velocity_scale_key);
+  h.length_scale = c.get_optional(length_scale_key);
+  h.time_scale = c.get_optional(time_scale_key);
+  h.slip_velocity = c.get_optional(slip_key);
+  h.fluid_phase = c.get(phase_key);
+  h.temperature = c.get_optional(temperature_key);
+  h.mean_free_path = c.get_optional(free_path_key);
+  h.gas_pressure = c.get(gas_pressure_key);
+  h.gas_constant = c.get(gas_constant_key);
+  h.domain_volume = c.get_optional(volume_key);
+  h.kolmogorov_length = c.get_optional(kolmogorov_key);
+  h.taylor_microscale = c.get_optional(taylor_key);
+  h.integral_length = c.get_optional(integral_length_key);
+  h.integral_time = c.get_optional(integral_time_key);
+  h.size_spread = c.get_optional(size_spread_key);
+  h.shape_deviation = c.get_optional(shape_key);
   return h;
 }
 
 namespace {
 
-// Re_d up to which each finite-Re drag law of particles/forces/drag_laws.hpp was fitted.
-double drag_law_range(std::string_view name) {
-  if (name == "schiller_naumann") return 2e5;  // with the Newton branch (Clift et al. 1978)
-  if (name == "haider_levenspiel") return 2.6e5;
-  if (name == "ganser") return 1e5;  // on Re* = Re_d K1 K2 (Re_d for a sphere)
-  if (name == "chien") return 5000;
-  return 1000;  // a law not listed here: the common range of sphere correlations
+validity::ShearLiftModel shear_lift_model(particles::LiftTheory theory) {
+  switch (theory) {
+    case particles::LiftTheory::none:
+      return validity::ShearLiftModel::none;
+    case particles::LiftTheory::low_reynolds:
+      return validity::ShearLiftModel::saffman;
+    case particles::LiftTheory::correlation:
+      return validity::ShearLiftModel::correlation;
+  }
+  return validity::ShearLiftModel::correlation;
 }
 
+validity::SpinLiftModel spin_lift_model(particles::LiftTheory theory) {
+  switch (theory) {
+    case particles::LiftTheory::none:
+      return validity::SpinLiftModel::none;
+    case particles::LiftTheory::low_reynolds:
+      return validity::SpinLiftModel::rubinow_keller;
+    case particles::LiftTheory::correlation:
+      return validity::SpinLiftModel::correlation;
+  }
+  return validity::SpinLiftModel::correlation;
+}
+
+// What the report knows of the chosen models comes from their registries (the law's info).
 validity::ForceSelection force_selection(const particles::MreModel& model) {
   const particles::ForceModel& f = model.forces;
   validity::ForceSelection s;
-  s.drag_name = std::string(particles::drag_law_name(f.drag));
-  if (f.drag != particles::DragLaw::stokes) {
+  const particles::DragLawInfo& drag = particles::drag_law_info(f.drag);
+  s.drag_name = std::string(drag.name);
+  if (!f.drag.is<particles::StokesDrag>()) {
     s.drag = validity::DragModel::correlation;
-    s.drag_max_reynolds_diameter = drag_law_range(s.drag_name);
+    s.drag_max_reynolds_diameter = drag.max_reynolds;
   }
-  s.drag_models_shape = f.drag == particles::DragLaw::ganser || f.drag == particles::DragLaw::chien;
+  s.drag_models_shape = drag.uses_shape;
   s.undisturbed_flow = f.undisturbed_flow;
   s.added_mass = f.added_mass;
   s.history = model.history.method != history::Method::none;
-  s.shear_lift_name = std::string(particles::shear_lift_law_name(f.shear_lift));
-  switch (f.shear_lift) {
-    case particles::ShearLiftLaw::none:
-      s.shear_lift = validity::ShearLiftModel::none;
-      break;
-    case particles::ShearLiftLaw::saffman:
-      s.shear_lift = validity::ShearLiftModel::saffman;
-      break;
-    default:
-      s.shear_lift = validity::ShearLiftModel::correlation;
-      break;  // mei
-  }
-  s.spin_lift_name = std::string(particles::spin_lift_law_name(f.spin_lift));
-  switch (f.spin_lift) {
-    case particles::SpinLiftLaw::none:
-      s.spin_lift = validity::SpinLiftModel::none;
-      break;
-    case particles::SpinLiftLaw::rubinow_keller:
-      s.spin_lift = validity::SpinLiftModel::rubinow_keller;
-      break;
-    default:
-      s.spin_lift = validity::SpinLiftModel::correlation;
-      break;
-  }
+  s.history_name = std::string(history::history_kernel_info(model.history.kernel_kind).name);
+  const particles::LiftLawInfo& shear = particles::lift_law_info(f.shear_lift);
+  s.shear_lift_name = std::string(shear.name);
+  s.shear_lift = shear_lift_model(shear.theory);
+  const particles::LiftLawInfo& spin = particles::lift_law_info(f.spin_lift);
+  s.spin_lift_name = std::string(spin.name);
+  s.spin_lift = spin_lift_model(spin.theory);
   s.faxen = f.faxen;
   return s;
 }
@@ -227,7 +298,7 @@ std::vector<validity::Report> check_particle_case(io::CaseFile& c) {
   c.text("output.directory", "");  // read by `riley run`, accepted here
   const ParticleCase pc = read_particle_case(c);
   const ValidityHints hints = read_validity_hints(c);
-  c.reject_unknown_keys();
+  reject_unused_keys(c, particles_run_type());
   return assess_particle_case(pc, hints);
 }
 

@@ -37,8 +37,9 @@ struct ValidityHints {
   std::optional<double> shape_deviation;    // ε_p of thesis Eq. (2.26)
 };
 
-// Reads [validity] through the CaseFile accessors (so both `check` and `run` accept the keys).
+// Reads [validity] (both `check` and `run` accept the keys).
 ValidityHints read_validity_hints(io::CaseFile& c);
+const core::KeyGroup& validity_key_group();
 
 // One report per kind of particle (radius, density) of a particle case.
 std::vector<validity::Report> assess_particle_case(const ParticleCase& pc,

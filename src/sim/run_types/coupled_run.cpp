@@ -26,6 +26,7 @@
 #include "sim/outputs/dem_records.hpp"
 #include "sim/outputs/fluid_outputs.hpp"
 #include "sim/outputs/tracking_outputs.hpp"
+#include "sim/case_schema.hpp"
 #include "sim/run_type_registry.hpp"
 #include "sim/stages/flow_recovery_stage.hpp"
 #include "sim/stages/fluid_stage.hpp"
@@ -34,6 +35,14 @@
 namespace riley::sim {
 
 namespace {
+
+const core::IntegerKey& substeps_key() {
+  static const core::IntegerKey key{
+      "particles.substeps", 1, 1, 1'000'000, "",
+      "particle steps per fluid step: the particle step is time.step / substeps; below τ_D of "
+      "every release and, with [dem], the Hertz limit (errors name this key)"};
+  return key;
+}
 
 // The case checks that only a coupled run has: a transient Newtonian fluid whose time span is a
 // whole number of fluid steps.
@@ -63,7 +72,7 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   // The fluid: every key of a fluid case (docs/case-reference/fluid.md).
   auto fluid_case = std::make_unique<fem::FluidCase>(fem::read_fluid_case(c));
   check_coupled_fluid(c, *fluid_case);
-  const long substeps = c.integer("particles.substeps", 1, 1, 1'000'000);
+  const long substeps = c.get(substeps_key());
   const double fluid_step = fluid_case->time_step;
   const double particle_step = fluid_step / static_cast<double>(substeps);
 
@@ -107,9 +116,8 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   dem = add_tracked_particles(c, tracker, boundaries, model, fc.start_time, fc.end_time,
                               particle_step, contact_walls, "coupled",
                               {"particles.substeps", "raise particles.substeps"});
-  const TrackingOutputSettings tracking{c.integer("output.counts", 10, 0, 1'000'000'000),
-                                        c.integer("output.vtp", 100, 0, 1'000'000'000)};
-  c.reject_unknown_keys();
+  const TrackingOutputSettings tracking = read_tracking_outputs(c);
+  reject_unused_keys(c, coupled_run_type());
   tracker.prepare();
   if (dem) check_dem_start(*dem, tracker.integrator(), c, particle_step, "particles.substeps");
 
@@ -145,11 +153,26 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
 
 }  // namespace
 
+namespace {
+std::vector<const core::KeyGroup*> key_groups() {
+  static const core::KeyGroup coupled{"coupled",
+                                      "The particle substeps of a coupled run",
+                                      {substeps_key().spec()}};
+  return {&fem::fluid_key_group(),      &fem::fluid_solver_key_group(),
+          &fem::fluid_boundary_key_group(), &fem::fluid_output_key_group(),
+          &coupled,                     &recovery_key_group(),
+          &tracking_key_group(),        &injection_key_group(),
+          &forces_key_group(),          &history_key_group(),
+          &dem_key_group(),             &dem_materials_key_group(),
+          &dem_walls_key_group(),       &dem_flux_key_group()};
+}
+}  // namespace
+
 const RunType& coupled_run_type() {
   static const RunType type{"coupled",
                             "the fluid solved in time with the particles carried by it, one-way "
                             "(thesis Algorithm 5)",
-                            compose};
+                            compose, key_groups};
   return type;
 }
 

@@ -11,6 +11,7 @@
 #include "sim/cases/particle_case.hpp"
 #include "sim/outputs/dem_records.hpp"
 #include "sim/outputs/particle_outputs.hpp"
+#include "sim/case_schema.hpp"
 #include "sim/run_type_registry.hpp"
 #include "sim/stages/particle_stages.hpp"
 
@@ -22,7 +23,7 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   auto pc = std::make_unique<ParticleCase>(read_particle_case(c));
   std::unique_ptr<DemCase> dem_case = read_dem_case(c, pc->model);
   if (!dem_case) c.fail("dem", "a [simulation] type = \"dem\" case needs a [dem] table");
-  c.reject_unknown_keys();
+  reject_unused_keys(c, dem_run_type());
 
   auto run = std::make_unique<Simulation>(
       TimeLine{pc->start_time, pc->end_time, pc->time_step, pc->step_count}, context);
@@ -34,8 +35,7 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   std::vector<std::string> release_keys;
   for (std::size_t r = 0; r < kept.releases.size(); ++r) {
     integrator.add_release(kept.releases[r]);
-    const std::string key = fmt::format("particles.release[{}]", r);
-    release_keys.push_back(c.has(key + ".positions") ? key + ".positions" : key + ".lattice");
+    release_keys.push_back(release_positions_key(c, r));
   }
   set_dem_particles(dem, kept.releases, release_keys);
   integrator.set_external_forces(dem.model.get());
@@ -64,9 +64,19 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
 
 }  // namespace
 
+namespace {
+std::vector<const core::KeyGroup*> key_groups() {
+  return {&fluid_properties_key_group(), &analytic_flow_key_group(), &particle_key_group(),
+          &forces_key_group(),           &history_key_group(),       &particle_output_key_group(),
+          &dem_key_group(),              &dem_materials_key_group(), &dem_walls_key_group(),
+          &dem_flux_key_group()};
+}
+}  // namespace
+
 const RunType& dem_run_type() {
   static const RunType type{
-      "dem", "particles with DEM contacts and walls in an analytic flow (thesis App. A)", compose};
+      "dem", "particles with DEM contacts and walls in an analytic flow (thesis App. A)",
+      compose, key_groups};
   return type;
 }
 

@@ -10,6 +10,7 @@
 #include "fem/fluid_solver.hpp"
 #include "mesh/gmsh_reader.hpp"
 #include "sim/outputs/fluid_outputs.hpp"
+#include "sim/case_schema.hpp"
 #include "sim/run_type_registry.hpp"
 #include "sim/stages/fluid_stage.hpp"
 
@@ -19,7 +20,7 @@ namespace {
 
 std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) {
   auto fc = std::make_unique<fem::FluidCase>(fem::read_fluid_case(c));
-  c.reject_unknown_keys();
+  reject_unused_keys(c, fluid_run_type());
 
   // Everything that can be wrong with the input is checked before any output is written.
   TimeLine time_line{fc->start_time, fc->end_time, fc->time_step, fc->step_count};
@@ -59,9 +60,17 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
 
 }  // namespace
 
+namespace {
+std::vector<const core::KeyGroup*> key_groups() {
+  return {&fem::fluid_key_group(), &fem::fluid_solver_key_group(), &fem::fluid_boundary_key_group(),
+          &fem::fluid_output_key_group()};
+}
+}  // namespace
+
 const RunType& fluid_run_type() {
   static const RunType type{
-      "fluid", "the stabilized P1/P1 finite-element fluid on a gmsh mesh (thesis §4.3)", compose};
+      "fluid", "the stabilized P1/P1 finite-element fluid on a gmsh mesh (thesis §4.3)",
+      compose, key_groups};
   return type;
 }
 

@@ -13,7 +13,10 @@
 #include "coupling/particle_tracker.hpp"
 #include "sim/cases/mesh_flow_case.hpp"
 #include "sim/cases/particle_case.hpp"
+#include "sim/cases/time_case.hpp"
 #include "sim/cases/tracking_case.hpp"
+#include "io/run_keys.hpp"
+#include "sim/case_schema.hpp"
 #include "sim/outputs/dem_records.hpp"
 #include "sim/outputs/tracking_outputs.hpp"
 #include "sim/run_type_registry.hpp"
@@ -23,18 +26,14 @@ namespace riley::sim {
 
 namespace {
 
-using io::NumberRule;
-
 std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) {
-  const double start = c.number("time.start", 0.0, NumberRule::any(), "s");
-  const double end = c.number("time.end", NumberRule::any(), "s");
-  const double dt = c.number("time.step", NumberRule::positive(), "s");
-  if (end <= start) c.fail("time.end", "must be later than time.start");
-  const long step_count = static_cast<long>(std::ceil((end - start) / dt - 1e-9));
+  const TimeAxis time = read_time_axis(c);
+  const double start = time.start, end = time.end, dt = time.step;
+  const long step_count = time.step_count;
 
   particles::MreModel model;
-  model.fluid.density = c.number("fluid.density", NumberRule::positive(), "kg/m^3");
-  model.fluid.kinematic_viscosity = c.number("fluid.viscosity", NumberRule::positive(), "m^2/s");
+  model.fluid.density = c.get(io::fluid_density_key());
+  model.fluid.kinematic_viscosity = c.get(io::fluid_viscosity_key());
   model.forces = read_forces(c);
   model.history = read_history(c, dt);
 
@@ -53,9 +52,8 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
       std::make_unique<coupling::ParticleTracker>(boundaries, flow, model, dt, start));
   dem = add_tracked_particles(c, tracker, boundaries, model, start, end, dt, contact_walls,
                               "frozen_flow");
-  const TrackingOutputSettings outputs{c.integer("output.counts", 10, 0, 1'000'000'000),
-                                       c.integer("output.vtp", 100, 0, 1'000'000'000)};
-  c.reject_unknown_keys();
+  const TrackingOutputSettings outputs = read_tracking_outputs(c);
+  reject_unused_keys(c, frozen_flow_run_type());
 
   core::info("riley: {} particles through a frozen flow on {} elements, {} steps of {} s",
              tracker.planned_count(), mesh.element_count(), step_count, dt);
@@ -79,11 +77,20 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
 
 }  // namespace
 
+namespace {
+std::vector<const core::KeyGroup*> key_groups() {
+  return {&fluid_properties_key_group(), &tracking_mesh_key_group(), &analytic_flow_key_group(),
+          &recovery_key_group(),         &tracking_key_group(),      &injection_key_group(),
+          &forces_key_group(),           &history_key_group(),       &dem_key_group(),
+          &dem_materials_key_group(),    &dem_walls_key_group(),     &dem_flux_key_group()};
+}
+}  // namespace
+
 const RunType& frozen_flow_run_type() {
   static const RunType type{"frozen_flow",
                             "particles tracked through a stored (steady) flow on a mesh, with "
                             "inlets, outlets and walls (thesis §4.6)",
-                            compose};
+                            compose, key_groups};
   return type;
 }
 

@@ -10,6 +10,7 @@
 #include "sim/cases/particle_case.hpp"
 #include "sim/cases/validity_case.hpp"
 #include "sim/outputs/particle_outputs.hpp"
+#include "sim/case_schema.hpp"
 #include "sim/run_type_registry.hpp"
 #include "sim/stages/particle_stages.hpp"
 
@@ -20,7 +21,7 @@ namespace {
 std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) {
   auto pc = std::make_unique<ParticleCase>(read_particle_case(c));
   const ValidityHints hints = read_validity_hints(c);
-  c.reject_unknown_keys();
+  reject_unused_keys(c, particles_run_type());
   if (!context.quiet) std::fputs(validity_text(assess_particle_case(*pc, hints)).c_str(), stderr);
 
   auto run = std::make_unique<Simulation>(
@@ -58,9 +59,18 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
 
 }  // namespace
 
+namespace {
+std::vector<const core::KeyGroup*> key_groups() {
+  return {&fluid_properties_key_group(), &analytic_flow_key_group(), &particle_key_group(),
+          &forces_key_group(),           &history_key_group(),       &particle_output_key_group(),
+          &validity_key_group()};
+}
+}  // namespace
+
 const RunType& particles_run_type() {
-  static const RunType type{
-      "particles", "Maxey–Riley particles in an analytic flow (thesis Ch. 3)", compose};
+  static const RunType type{"particles",
+                            "Maxey–Riley particles in an analytic flow (thesis Ch. 3)", compose,
+                            key_groups};
   return type;
 }
 
