@@ -34,9 +34,9 @@ int run_keys_command(const KeysOptions& options) {
       for (const sim::RunType& t : sim::run_types()) {
         names += fmt::format("{}\"{}\"", names.empty() ? "" : ", ", t.name);
       }
-      throw core::InputError("riley keys",
-                             fmt::format("unknown run type \"{}\"; expected one of {}",
-                                         options.run_type, names));
+      throw core::InputError(
+          "riley keys",
+          fmt::format("unknown run type \"{}\"; expected one of {}", options.run_type, names));
     }
     groups = sim::key_groups(*type);
   }

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/timer.hpp"
+#include "fem/fluid_output.hpp"
 #include "io/vtk_xml.hpp"
 #include "mesh/gmsh_reader.hpp"
 #include "mesh/quality.hpp"
@@ -16,24 +17,6 @@
 #include "recovery/velocity_derivatives.hpp"
 
 namespace riley::app {
-namespace {
-
-io::UnstructuredGrid grid_of(const mesh::Mesh& m) {
-  io::UnstructuredGrid grid;
-  grid.points = m.coordinates;
-  grid.connectivity.assign(m.elements.begin(), m.elements.end());
-  const int per_element = m.nodes_per_element();
-  grid.offsets.resize(static_cast<std::size_t>(m.element_count()));
-  for (mesh::Index e = 0; e < m.element_count(); ++e)
-    grid.offsets[e] = static_cast<std::int64_t>(per_element) * (e + 1);
-  grid.types.assign(static_cast<std::size_t>(m.element_count()),
-                    static_cast<std::uint8_t>(m.dimension == 3 ? io::CellType::tetrahedron
-                                                               : io::CellType::triangle));
-  return grid;
-}
-
-}  // namespace
-
 int run_recover_command(const RecoverOptions& options) {
   // Check every option before reading the mesh.
   const recovery::TestField field = recovery::parse_test_field(options.field, "--field");
@@ -80,7 +63,7 @@ int run_recover_command(const RecoverOptions& options) {
   core::info("  convective term     {:.4e}  {:.4e}", convective.e2, convective.e_max);
   core::info("  velocity Laplacian  {:.4e}  {:.4e}", laplacian.e2, laplacian.e_max);
 
-  io::UnstructuredGrid grid = grid_of(m);
+  io::UnstructuredGrid grid = fem::mesh_grid(m);
   grid.point_data.push_back({"velocity", 3, exact.velocity});
   grid.point_data.push_back({"velocity_gradient", 9, d.gradient});
   grid.point_data.push_back({"convective_term", 3, d.convective});

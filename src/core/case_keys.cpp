@@ -161,13 +161,15 @@ IntegerKey::IntegerKey(std::string k, long long f, long long lo, long long hi, s
       fallback(f),
       min(lo),
       max(hi) {}
-IntegerKey::IntegerKey(std::string k, ComputedDefault f, long long lo, long long hi,
-                       std::string u, std::string d)
+IntegerKey::IntegerKey(std::string k, ComputedDefault f, long long lo, long long hi, std::string u,
+                       std::string d)
     : KeyBase(base(std::move(k), std::move(u), std::move(d), std::move(f.text))),
       min(lo),
       max(hi) {}
 KeySpec IntegerKey::spec() const {
-  return {key, KeyType::integer, unit, default_text, default_is_value, fmt::format("{} to {}", min, max), doc};
+  return {key,          KeyType::integer, unit,
+          default_text, default_is_value, fmt::format("{} to {}", min, max),
+          doc};
 }
 
 FlagKey::FlagKey(std::string k, bool f, std::string d)
@@ -190,8 +192,9 @@ KeySpec TextKey::spec() const {
 FileKey::FileKey(std::string k, std::string d, std::string p)
     : KeyBase(base(std::move(k), "", std::move(d), "required")), prefix(std::move(p)) {}
 KeySpec FileKey::spec() const {
-  return {key, KeyType::file, unit, default_text, default_is_value,
-          prefix.empty() ? "" : fmt::format("\"{}PATH\"", prefix), doc};
+  return {key,          KeyType::file,    unit,
+          default_text, default_is_value, prefix.empty() ? "" : fmt::format("\"{}PATH\"", prefix),
+          doc};
 }
 
 ChoiceKey::ChoiceKey(std::string k, std::vector<std::string> n, std::string f, std::string d)
@@ -216,7 +219,9 @@ VectorKey::VectorKey(std::string k, ComputedDefault f, NumberRule r, std::string
     : KeyBase(base(std::move(k), std::move(u), std::move(d), std::move(f.text))), rule(r) {}
 KeySpec VectorKey::spec() const {
   const std::string each = rule_text(rule);
-  return {key, KeyType::vector, unit, default_text, default_is_value, each.empty() ? "" : "each " + each, doc};
+  return {key,          KeyType::vector,  unit,
+          default_text, default_is_value, each.empty() ? "" : "each " + each,
+          doc};
 }
 
 VectorListKey::VectorListKey(std::string k, NumberRule r, std::string u, std::string d,
@@ -224,7 +229,9 @@ VectorListKey::VectorListKey(std::string k, NumberRule r, std::string u, std::st
     : KeyBase(base(std::move(k), std::move(u), std::move(d), std::move(dt))), rule(r) {}
 KeySpec VectorListKey::spec() const {
   const std::string each = rule_text(rule);
-  return {key, KeyType::vector_list, unit, default_text, default_is_value, each.empty() ? "" : "each " + each, doc};
+  return {key,          KeyType::vector_list, unit,
+          default_text, default_is_value,     each.empty() ? "" : "each " + each,
+          doc};
 }
 
 NumberListKey::NumberListKey(std::string k, NumberRule r, std::string u, std::string d,
@@ -232,14 +239,17 @@ NumberListKey::NumberListKey(std::string k, NumberRule r, std::string u, std::st
     : KeyBase(base(std::move(k), std::move(u), std::move(d), std::move(dt))), rule(r) {}
 KeySpec NumberListKey::spec() const {
   const std::string each = rule_text(rule);
-  return {key, KeyType::number_list, unit, default_text, default_is_value, each.empty() ? "" : "each " + each, doc};
+  return {key,          KeyType::number_list, unit,
+          default_text, default_is_value,     each.empty() ? "" : "each " + each,
+          doc};
 }
 
 IntegerListKey::IntegerListKey(std::string k, long long lo, long long hi, std::string d,
                                std::string dt)
     : KeyBase(base(std::move(k), "", std::move(d), std::move(dt))), min(lo), max(hi) {}
 KeySpec IntegerListKey::spec() const {
-  return {key, KeyType::integer_list, unit, default_text, default_is_value, fmt::format("each {} to {}", min, max),
+  return {key,          KeyType::integer_list, unit,
+          default_text, default_is_value,      fmt::format("each {} to {}", min, max),
           doc};
 }
 

@@ -39,17 +39,17 @@ struct NumberRule {
 
 // The kind of value of a key, as the reference names it.
 enum class KeyType {
-  number,          // TOML integer or float
+  number,  // TOML integer or float
   integer,
   boolean,
   string,
-  choice,          // a string, one of a list of names
-  vector,          // [x, y, z]
-  file,            // a string naming a file, relative to the case file
-  vector_list,     // [[x, y, z], ...]
+  choice,       // a string, one of a list of names
+  vector,       // [x, y, z]
+  file,         // a string naming a file, relative to the case file
+  vector_list,  // [[x, y, z], ...]
   number_list,
   integer_list,
-  table,           // a table whose entries the doc describes
+  table,             // a table whose entries the doc describes
   number_or_string,  // a number, or an expression / a name
   vector_or_table,   // [x, y, z], or a table of component expressions
 };
@@ -57,13 +57,13 @@ std::string_view key_type_name(KeyType type);  // "number", "list of vectors", .
 
 // The description of a declared key: what `riley keys` prints and the reference tables show.
 struct KeySpec {
-  std::string key;           // dotted, "[]" / "<name>" for elements of arrays / named tables
+  std::string key;  // dotted, "[]" / "<name>" for elements of arrays / named tables
   KeyType type = KeyType::number;
-  std::string unit;          // SI, "" for dimensionless or not a quantity
-  std::string default_text;  // "0.3", "\"ppr\"", "required", "10 quadrature steps"
+  std::string unit;               // SI, "" for dimensionless or not a quantity
+  std::string default_text;       // "0.3", "\"ppr\"", "required", "10 quadrature steps"
   bool default_is_value = false;  // a value of the key (0.3, "ppr"), not a description
-  std::string rule;          // what values are allowed ("" when the type says it all)
-  std::string doc;           // one line
+  std::string rule;               // what values are allowed ("" when the type says it all)
+  std::string doc;                // one line
 };
 
 // Defaults that are not a value of the key's type.
@@ -149,8 +149,7 @@ struct FileKey : KeyBase {
 struct ChoiceKey : KeyBase {
   std::vector<std::string> names;
   std::optional<std::string> fallback;  // nullopt: required
-  ChoiceKey(std::string key, std::vector<std::string> names, std::string fallback,
-            std::string doc);
+  ChoiceKey(std::string key, std::vector<std::string> names, std::string fallback, std::string doc);
   ChoiceKey(std::string key, std::vector<std::string> names, Required, std::string doc);
   ChoiceKey at(std::size_t index) const { return located(*this, key_at(key, index)); }
   ChoiceKey at(std::string_view name) const { return located(*this, key_at(key, name)); }

@@ -83,7 +83,9 @@ class ModelId {
   }
 
   // The model at `index` of the list (tests and tables iterate over a registry).
-  static constexpr ModelId at_index(std::size_t index) { return ModelId(index < List::size ? index : 0); }
+  static constexpr ModelId at_index(std::size_t index) {
+    return ModelId(index < List::size ? index : 0);
+  }
 
   constexpr std::size_t index() const { return index_; }
   constexpr std::string_view name() const { return List::names[index_]; }

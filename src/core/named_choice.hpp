@@ -36,7 +36,7 @@ std::string quoted_list(const std::array<std::string_view, N>& names) {
 
 template <class Enum, std::size_t N>
 struct NamedChoices {
-  std::string_view what;                 // the kind of choice in messages ("drag law")
+  std::string_view what;                  // the kind of choice in messages ("drag law")
   std::array<std::string_view, N> names;  // names[i] is the name of Enum(i)
 
   constexpr std::string_view name(Enum value) const {

@@ -18,8 +18,8 @@ PairCoefficients pair_coefficients(const ContactSettings& settings, const Materi
   c.effective_shear_modulus = effective_shear_modulus(a, b);
   c.normal_stiffness = settings.normal_stiffness;
   c.tangential_stiffness = settings.tangential_stiffness_ratio * settings.normal_stiffness;
-  c.normal_damping = damping_for_restitution(contact_law_info(settings.law).normal,
-                                             pair.restitution);
+  c.normal_damping =
+      damping_for_restitution(contact_law_info(settings.law).normal, pair.restitution);
   c.tangential_damping = settings.tangential_damping ? c.normal_damping : 0.0;
   c.stiffness_ratio_root = settings.law.visit(
       [&](auto law) { return decltype(law)::stiffness_ratio_root(c, settings); });

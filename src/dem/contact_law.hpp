@@ -36,7 +36,7 @@ namespace riley::dem {
 
 // Everything a contact between two materials needs, computed once per material pair.
 struct PairCoefficients {
-  ContactLaw law;  // the first of ContactLaws: Hertz–Mindlin
+  ContactLaw law;                      // the first of ContactLaws: Hertz–Mindlin
   double effective_modulus = 0;        // E* (Pa)            [hertz_mindlin]
   double effective_shear_modulus = 0;  // G* (Pa)            [hertz_mindlin]
   double normal_stiffness = 0;         // k_n (N/m)          [linear]
@@ -50,7 +50,6 @@ struct PairCoefficients {
   double rolling_friction = 0;  // μ_r
   double restitution = 1;       // e (for reports)
 };
-
 
 PairCoefficients pair_coefficients(const ContactSettings& settings, const Material& a,
                                    const Material& b, const PairProperties& pair);

@@ -689,9 +689,8 @@ double ContactModel::shortest_contact_duration(const particles::ParticleStore& s
   }
   double shortest = std::numeric_limits<double>::infinity();
   auto consider = [&](const PairCoefficients& c, double radius, double mass) {
-    const double tc = c.law.visit([&](auto law) {
-      return decltype(law)::contact_duration(c, radius, mass, max_speed);
-    });
+    const double tc = c.law.visit(
+        [&](auto law) { return decltype(law)::contact_duration(c, radius, mass, max_speed); });
     shortest = std::min(shortest, tc);
   };
   for (int i = 0; i < nm; ++i) {

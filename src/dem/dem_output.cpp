@@ -46,9 +46,8 @@ void write_dataset(hid_t group, const char* name, hid_t type, const void* data, 
   Handle space(H5Screate_simple(columns > 1 ? 2 : 1, dims, nullptr), H5Sclose,
                std::string("create the space of ") + name);
   const Handle properties(untimed(H5P_DATASET_CREATE), H5Pclose, "create untimed datasets");
-  Handle set(
-      H5Dcreate2(group, name, type, space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT),
-      H5Dclose, std::string("create ") + name);
+  Handle set(H5Dcreate2(group, name, type, space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT),
+             H5Dclose, std::string("create ") + name);
   if (rows > 0 && H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
     throw std::runtime_error(std::string("HDF5: cannot write ") + name);
   }
@@ -123,8 +122,7 @@ void write_impacts_hdf5(const std::filesystem::path& file, const std::vector<Imp
               "create " + temporary(file).string());
     const Handle group_properties(untimed(H5P_GROUP_CREATE), H5Pclose, "create untimed groups");
     Handle group(H5Gcreate2(h5.get(), "impacts", H5P_DEFAULT, group_properties.get(), H5P_DEFAULT),
-                 H5Gclose,
-                 "create /impacts");
+                 H5Gclose, "create /impacts");
     write_dataset(group.get(), "time", H5T_NATIVE_DOUBLE, time.data(), n, 1);
     write_dataset(group.get(), "particle_id", H5T_NATIVE_INT64, particle.data(), n, 1);
     write_dataset(group.get(), "partner_id", H5T_NATIVE_INT64, partner.data(), n, 1);
@@ -180,12 +178,11 @@ void write_fluxes_hdf5(const std::filesystem::path& file,
               "create " + temporary(file).string());
     const Handle group_properties(untimed(H5P_GROUP_CREATE), H5Pclose, "create untimed groups");
     Handle root(H5Gcreate2(h5.get(), "fluxes", H5P_DEFAULT, group_properties.get(), H5P_DEFAULT),
-                H5Gclose,
-                "create /fluxes");
+                H5Gclose, "create /fluxes");
     for (const FluxSurface& f : surfaces) {
-      Handle group(H5Gcreate2(root.get(), f.name.c_str(), H5P_DEFAULT, group_properties.get(),
-                              H5P_DEFAULT),
-                   H5Gclose, "create /fluxes/" + f.name);
+      Handle group(
+          H5Gcreate2(root.get(), f.name.c_str(), H5P_DEFAULT, group_properties.get(), H5P_DEFAULT),
+          H5Gclose, "create /fluxes/" + f.name);
       const auto n = static_cast<hsize_t>(f.records.size());
       std::vector<double> time;
       std::vector<std::int64_t> particle;
@@ -212,16 +209,17 @@ void write_fluxes_hdf5(const std::filesystem::path& file,
 
 void write_wear_vtu(const std::filesystem::path& file, const TriangleSurface& surface,
                     const Placement& placement, const std::vector<double>& wear) {
-  io::UnstructuredGrid grid;
+  std::vector<double> points;
   for (const Vec3& v : surface.vertices()) {
     const Vec3 x = placement.to_world(v);
-    grid.points.insert(grid.points.end(), {x.x(), x.y(), x.z()});
+    points.insert(points.end(), {x.x(), x.y(), x.z()});
   }
+  std::vector<int> triangles;
   for (std::size_t t = 0; t < surface.triangle_count(); ++t) {
-    for (int k : surface.triangle(t)) grid.connectivity.push_back(k);
-    grid.offsets.push_back(static_cast<std::int64_t>(grid.connectivity.size()));
-    grid.types.push_back(static_cast<std::uint8_t>(io::CellType::triangle));
+    for (int k : surface.triangle(t)) triangles.push_back(k);
   }
+  io::UnstructuredGrid grid =
+      io::simplex_grid(std::move(points), std::span<const int>(triangles), 3);
   std::vector<double> values = wear;
   values.resize(surface.vertex_count(), 0.0);
   grid.point_data.push_back({"impact_wear", 1, std::move(values)});

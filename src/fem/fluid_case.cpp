@@ -24,8 +24,8 @@ using io::ValueKind;
 constexpr core::NamedChoices<Stabilization, 2> kStabilizations{"stabilization", {"asgs", "oss"}};
 constexpr core::NamedChoices<ProjectionMass, 2> kProjections{"projection",
                                                              {"consistent", "lumped"}};
-constexpr core::NamedChoices<ViscousResidual, 2> kViscousResiduals{
-    "viscous residual", {"dropped", "projected_stress"}};
+constexpr core::NamedChoices<ViscousResidual, 2> kViscousResiduals{"viscous residual",
+                                                                   {"dropped", "projected_stress"}};
 constexpr core::NamedChoices<Predictor, 2> kPredictors{"predictor",
                                                        {"previous", "constant_acceleration"}};
 constexpr core::NamedChoices<VelocityProfile, 3> kProfiles{"profile",
@@ -46,19 +46,22 @@ const core::ChoiceKey rheology_key{
     "fluid.rheology", core::names_of(rheology_models.names), "newtonian",
     "the viscosity model (thesis Eq. 4.103–4.106); the particle forces of coupled runs need "
     "\"newtonian\""};
-const core::NumberKey consistency_key{
-    "fluid.consistency", core::required, NumberRule::positive(), "Pa s^n",
-    "K in μ_eff = K γ̇ⁿ⁻¹ (+ τ₀/γ̇) (power_law, herschel_bulkley)"};
+const core::NumberKey consistency_key{"fluid.consistency", core::required, NumberRule::positive(),
+                                      "Pa s^n",
+                                      "K in μ_eff = K γ̇ⁿ⁻¹ (+ τ₀/γ̇) (power_law, herschel_bulkley)"};
 const core::NumberKey flow_index_key{"fluid.flow_index", core::required,
                                      NumberRule::between(0.05, 3.0), "",
                                      "n (< 1: shear thinning) (power_law, herschel_bulkley)"};
 const core::NumberKey regularization_key{
     "fluid.regularization_rate", 1e-3, NumberRule::positive(), "1/s",
     "γ̇₀ (Eq. 4.106): below it the viscosity is μ_eff(γ̇₀) (power_law, herschel_bulkley)"};
-const core::NumberKey yield_key{"fluid.yield_stress", core::required,
-                                NumberRule::non_negative(), "Pa", "τ₀ (herschel_bulkley)"};
+const core::NumberKey yield_key{"fluid.yield_stress", core::required, NumberRule::non_negative(),
+                                "Pa", "τ₀ (herschel_bulkley)"};
 const core::OtherKey body_force_key{
-    "fluid.body_force", core::KeyType::vector_or_table, "m/s^2", "[0, 0, 0]",
+    "fluid.body_force",
+    core::KeyType::vector_or_table,
+    "m/s^2",
+    "[0, 0, 0]",
     "[fx, fy, fz] or {x = \"…\", y = \"…\", z = \"…\"}",
     "f per unit mass: a vector or a table of expressions in x, y, z, t"};
 
@@ -66,8 +69,8 @@ const core::OtherKey body_force_key{
 const core::ChoiceKey stabilization_key{
     "fluid.solver.stabilization", core::names_of(kStabilizations.names), "asgs",
     "\"asgs\" (algebraic subgrid scales) or \"oss\" (orthogonal subscales, thesis Eq. 4.47)"};
-const core::ChoiceKey projection_key{"fluid.solver.projection",
-                                     core::names_of(kProjections.names), "consistent",
+const core::ChoiceKey projection_key{"fluid.solver.projection", core::names_of(kProjections.names),
+                                     "consistent",
                                      "mass matrix of the L² projection Π of the OSS method"};
 const core::ChoiceKey viscous_key{
     "fluid.solver.viscous_residual", core::names_of(kViscousResiduals.names), "projected_stress",
@@ -85,11 +88,15 @@ const core::FlagKey steady_key{"fluid.solver.steady", kSettings.steady,
 const core::NumberKey picard_tolerance_key{
     "fluid.solver.picard_tolerance", kSettings.picard_tolerance, NumberRule::between(1e-14, 0.5),
     "", "Picard stop: ‖R_i‖ ≤ tol ‖R_0‖ or ‖δu‖ ≤ tol ‖u‖"};
-const core::IntegerKey max_picard_key{"fluid.solver.max_picard_iterations",
-                                      kSettings.max_picard_iterations, 1, 10000, "",
-                                      "Picard iterations per step (or steady solve)"};
+const core::IntegerKey max_picard_key{
+    "fluid.solver.max_picard_iterations",          kSettings.max_picard_iterations, 1, 10000, "",
+    "Picard iterations per step (or steady solve)"};
 const core::IntegerKey anderson_key{
-    "fluid.solver.anderson_depth", kSettings.anderson_depth, 0, 20, "",
+    "fluid.solver.anderson_depth",
+    kSettings.anderson_depth,
+    0,
+    20,
+    "",
     "Anderson acceleration of the Picard iterations: the previous increments mixed in (0: none)"};
 const core::FlagKey fail_key{
     "fluid.solver.fail_if_not_converged", kSettings.fail_if_not_converged,
@@ -113,39 +120,53 @@ const core::ChoiceKey profile_key{
     "velocity only: value, or U 4s(1−s) (2D) / U 16 s(1−s) r(1−r) (3D) over a plane "
     "rectangular inlet, or U (1 − (r/R)²) over a circular one"};
 const core::OtherKey boundary_value_key{
-    "fluid.boundaries.<name>.value", core::KeyType::vector_or_table, "m/s or Pa",
-    "required for a uniform velocity; [0, 0, 0] for traction", "[x, y, z] or {x = \"…\", …}",
+    "fluid.boundaries.<name>.value",
+    core::KeyType::vector_or_table,
+    "m/s or Pa",
+    "required for a uniform velocity; [0, 0, 0] for traction",
+    "[x, y, z] or {x = \"…\", …}",
     "velocity (m/s) or traction (Pa): a vector or expressions in x, y, z, t (missing: 0)"};
 const core::NumberKey max_velocity_key{"fluid.boundaries.<name>.max_velocity", core::required,
                                        NumberRule::any(), "m/s",
                                        "U, the peak speed of a parabolic or circular profile"};
-const core::VectorKey direction_key{
-    "fluid.boundaries.<name>.direction", core::computed_default("the inward normal"),
-    NumberRule::any(), "", "flow direction of a profile (normalized; not zero)"};
+const core::VectorKey direction_key{"fluid.boundaries.<name>.direction",
+                                    core::computed_default("the inward normal"), NumberRule::any(),
+                                    "", "flow direction of a profile (normalized; not zero)"};
 
-// ---- [fluid.initial] -----------------------------------------------------------------------------
+// ---- [fluid.initial]
+// -----------------------------------------------------------------------------
 const core::OtherKey initial_velocity_key{
-    "fluid.initial.velocity", core::KeyType::vector_or_table, "m/s", "[0, 0, 0]",
+    "fluid.initial.velocity",      core::KeyType::vector_or_table, "m/s", "[0, 0, 0]",
     "[x, y, z] or {x = \"…\", …}", "initial velocity u(x, t₀)"};
-const core::OtherKey initial_pressure_key{
-    "fluid.initial.pressure", core::KeyType::number_or_string, "Pa", "none (0)",
-    "a number or an expression", "initial pressure, a start value for the iterations"};
+const core::OtherKey initial_pressure_key{"fluid.initial.pressure",
+                                          core::KeyType::number_or_string,
+                                          "Pa",
+                                          "none (0)",
+                                          "a number or an expression",
+                                          "initial pressure, a start value for the iterations"};
 const core::FileKey initial_fields_key{
     "fluid.initial.fields",
     "start from the fields of an earlier run (a .vtu of Riley, relative to the case file) "
     "instead of velocity and pressure: copied on the same mesh, P1-interpolated on another"};
 
 // ---- [output] of the fluid ----------------------------------------------------------------------
-const core::IntegerKey every_key{"output.every", 0, 0, std::numeric_limits<int>::max(), "steps",
+const core::IntegerKey every_key{"output.every",
+                                 0,
+                                 0,
+                                 std::numeric_limits<int>::max(),
+                                 "steps",
                                  "VTU fields every N steps (0: the first and last state only)"};
 const core::IntegerKey forces_every_key{
-    "output.forces_every", 1, 1, std::numeric_limits<int>::max(), "steps",
+    "output.forces_every",
+    1,
+    1,
+    std::numeric_limits<int>::max(),
+    "steps",
     "rows of forces.csv and probes.csv every N steps (and at the last step)"};
 const core::TextKey force_boundary_key{
     "output.forces[].boundary", core::required,
     "a velocity or no_slip boundary: the force of the fluid on it (N; N/m in 2D) to forces.csv"};
-const core::TextKey probe_name_key{"output.probes[].name",
-                                   core::computed_default("\"probe<i>\""),
+const core::TextKey probe_name_key{"output.probes[].name", core::computed_default("\"probe<i>\""),
                                    "the probe's name in probes.csv"};
 const core::VectorKey probe_position_key{"output.probes[].position", core::required,
                                          NumberRule::any(), "m", "the point (inside the mesh)"};
@@ -262,20 +283,19 @@ const core::KeyGroup& fluid_key_group() {
   static const core::KeyGroup group{
       "fluid",
       "The fluid of a fluid or coupled run: [mesh], [fluid] (physics), [fluid.initial]",
-      {mesh_file_key().spec(), element_size_key.spec(), rheology_key.spec(),
-       consistency_key.spec(), flow_index_key.spec(), regularization_key.spec(),
-       yield_key.spec(), body_force_key.spec(), initial_velocity_key.spec(),
-       initial_pressure_key.spec(), initial_fields_key.spec()}};
+      {mesh_file_key().spec(), element_size_key.spec(), rheology_key.spec(), consistency_key.spec(),
+       flow_index_key.spec(), regularization_key.spec(), yield_key.spec(), body_force_key.spec(),
+       initial_velocity_key.spec(), initial_pressure_key.spec(), initial_fields_key.spec()}};
   return group;
 }
 
 const core::KeyGroup& fluid_solver_key_group() {
   static const core::KeyGroup group{
-      "fluid_solver", "[fluid.solver]: the numerical method (P1/P1 VMS, Bossak, Picard, PETSc)",
+      "fluid_solver",
+      "[fluid.solver]: the numerical method (P1/P1 VMS, Bossak, Picard, PETSc)",
       {stabilization_key.spec(), projection_key.spec(), viscous_key.spec(), dynamic_key.spec(),
-       steady_key.spec(), predictor_key.spec(), picard_tolerance_key.spec(),
-       max_picard_key.spec(), anderson_key.spec(), fail_key.spec(), bossak_key.spec(),
-       petsc_key.spec()}};
+       steady_key.spec(), predictor_key.spec(), picard_tolerance_key.spec(), max_picard_key.spec(),
+       anderson_key.spec(), fail_key.spec(), bossak_key.spec(), petsc_key.spec()}};
   return group;
 }
 
@@ -291,9 +311,10 @@ const core::KeyGroup& fluid_boundary_key_group() {
 
 const core::KeyGroup& fluid_output_key_group() {
   static const core::KeyGroup group{
-      "fluid_output", "[output] of the fluid (fluid.pvd, forces.csv, probes.csv, solver.csv)",
-      {every_key.spec(), forces_every_key.spec(), force_boundary_key.spec(),
-       probe_name_key.spec(), probe_position_key.spec()}};
+      "fluid_output",
+      "[output] of the fluid (fluid.pvd, forces.csv, probes.csv, solver.csv)",
+      {every_key.spec(), forces_every_key.spec(), force_boundary_key.spec(), probe_name_key.spec(),
+       probe_position_key.spec()}};
   return group;
 }
 

@@ -3,18 +3,8 @@
 namespace riley::fem {
 
 io::UnstructuredGrid mesh_grid(const mesh::Mesh& m) {
-  io::UnstructuredGrid grid;
-  grid.points = m.coordinates;
-  const int n = m.nodes_per_element();
-  grid.connectivity.assign(m.elements.begin(), m.elements.end());
-  grid.offsets.resize(static_cast<std::size_t>(m.element_count()));
-  for (mesh::Index e = 0; e < m.element_count(); ++e) {
-    grid.offsets[e] = static_cast<std::int64_t>(e + 1) * n;
-  }
-  grid.types.assign(static_cast<std::size_t>(m.element_count()),
-                    static_cast<std::uint8_t>(m.dimension == 2 ? io::CellType::triangle
-                                                               : io::CellType::tetrahedron));
-  return grid;
+  return io::simplex_grid(m.coordinates, std::span<const mesh::Index>(m.elements),
+                          m.nodes_per_element());
 }
 
 io::UnstructuredGrid fluid_grid(const FluidSolver& solver) {

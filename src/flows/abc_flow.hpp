@@ -13,8 +13,8 @@
 
 #include "core/case_keys.hpp"
 #include "core/case_reader.hpp"
-#include "flows/flow_info.hpp"
 #include "flows/flow_field.hpp"
+#include "flows/flow_info.hpp"
 
 namespace riley::flows {
 
@@ -22,15 +22,16 @@ class AbcFlow;
 
 struct AbcFlowParameters {
   static constexpr FlowInfo info{"abc",
-                                "the Arnold–Beltrami–Childress flow, periodic box of side 2π/k (decaying: an exact Navier–Stokes solution)"};
+                                 "the Arnold–Beltrami–Childress flow, periodic box of side 2π/k "
+                                 "(decaying: an exact Navier–Stokes solution)"};
   using Flow = AbcFlow;
 
-  double a = 1.0;                    // A (m/s)
-  double b = 1.0;                    // B (m/s)
-  double c = 1.0;                    // C (m/s)
-  double wavenumber = 1.0;           // k (1/m)
-  bool decaying = false;             // F(t) = e^{−νk²t} instead of 1
-  double kinematic_viscosity = 0.0;  // ν (m²/s), used when decaying
+  double a = 1.0;                            // A (m/s)
+  double b = 1.0;                            // B (m/s)
+  double c = 1.0;                            // C (m/s)
+  double wavenumber = 1.0;                   // k (1/m)
+  bool decaying = false;                     // F(t) = e^{−νk²t} instead of 1
+  double kinematic_viscosity = 0.0;          // ν (m²/s), used when decaying
   static std::vector<core::KeySpec> keys();  // its [fluid.flow] keys
   static AbcFlowParameters read(core::CaseReader& c, const FlowContext& context);
 };

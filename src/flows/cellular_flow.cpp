@@ -52,9 +52,9 @@ const CellularFlowParameters kDefaults{};
 const core::NumberKey velocity_key{"fluid.flow.velocity_scale", kDefaults.velocity,
                                    core::NumberRule::positive(), "m/s",
                                    "(cellular) U of thesis Eq. (3.73)"};
-const core::NumberKey length_key{
-    "fluid.flow.length_scale", kDefaults.length, core::NumberRule::positive(), "m",
-    "(cellular) L; vortices of side πL, periodic box [0, 2πL)²"};
+const core::NumberKey length_key{"fluid.flow.length_scale", kDefaults.length,
+                                 core::NumberRule::positive(), "m",
+                                 "(cellular) L; vortices of side πL, periodic box [0, 2πL)²"};
 const core::NumberKey amplitude_key{
     "fluid.flow.amplitude", kDefaults.modulation_amplitude, core::NumberRule::any(), "",
     "(cellular) k: u = U(1 + k sin(ω U t/L))(sin(x/L)cos(y/L), −cos(x/L)sin(y/L), 0)"};

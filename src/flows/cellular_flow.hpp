@@ -12,10 +12,10 @@
 // This flow is not a Navier–Stokes solution (it needs a body force); it is kinematic.
 #include <vector>
 
+#include <numbers>
 #include "core/case_keys.hpp"
 #include "core/case_reader.hpp"
 #include "flows/flow_info.hpp"
-#include <numbers>
 
 #include "flows/flow_field.hpp"
 
@@ -26,14 +26,15 @@ class CellularFlow;
 
 struct CellularFlowParameters {
   static constexpr FlowInfo info{"cellular",
-                                "the time-modulated cellular flow of thesis Eq. (3.73): vortices of side πL in a periodic box of side 2πL"};
+                                 "the time-modulated cellular flow of thesis Eq. (3.73): vortices "
+                                 "of side πL in a periodic box of side 2πL"};
   using Flow = CellularFlow;
 
   double velocity = 0.3;                           // U (m/s)
   double length = 0.1;                             // L (m)
   double modulation_amplitude = 2.72;              // k (-)
   double modulation_frequency = std::numbers::pi;  // ω (-): angular frequency in units of U/L
-  static std::vector<core::KeySpec> keys();  // its [fluid.flow] keys
+  static std::vector<core::KeySpec> keys();        // its [fluid.flow] keys
   static CellularFlowParameters read(core::CaseReader& c, const FlowContext& context);
 };
 

@@ -5,8 +5,8 @@ namespace riley::flows {
 static_assert(std::variant_size_v<FlowParameters> == AnalyticFlows::size);
 
 FlowKind kind_of(const FlowParameters& parameters) {
-  return std::visit(
-      [](const auto& p) { return FlowKind::of<std::decay_t<decltype(p)>>(); }, parameters);
+  return std::visit([](const auto& p) { return FlowKind::of<std::decay_t<decltype(p)>>(); },
+                    parameters);
 }
 
 FlowParameters default_parameters(FlowKind kind) {
@@ -23,7 +23,8 @@ std::unique_ptr<FlowField> make_flow(const FlowParameters& parameters) {
 
 FlowParameters read_flow_parameters(FlowKind kind, core::CaseReader& c,
                                     const FlowContext& context) {
-  return kind.visit([&](auto model) -> FlowParameters { return decltype(model)::read(c, context); });
+  return kind.visit(
+      [&](auto model) -> FlowParameters { return decltype(model)::read(c, context); });
 }
 
 std::vector<core::KeySpec> flow_parameter_keys() {

@@ -20,12 +20,10 @@
 
 namespace riley::flows {
 
-using AnalyticFlows = core::ModelList<UniformFlowParameters,  // the default
-                                      SolidBodyRotationParameters,
-                                      CellularFlowParameters,
-                                      TaylorGreenParameters,
-                                      AbcFlowParameters,
-                                      OscillatingFlowParameters>;
+using AnalyticFlows =
+    core::ModelList<UniformFlowParameters,  // the default
+                    SolidBodyRotationParameters, CellularFlowParameters, TaylorGreenParameters,
+                    AbcFlowParameters, OscillatingFlowParameters>;
 using FlowKind = core::ModelId<AnalyticFlows>;
 inline constexpr const auto& flow_kind_names = AnalyticFlows::names;
 
@@ -44,8 +42,7 @@ FlowParameters default_parameters(FlowKind kind);
 std::unique_ptr<FlowField> make_flow(const FlowParameters& parameters);
 
 // The [fluid.flow] parameters of `kind` from a case (fluid.flow.type is read by the caller).
-FlowParameters read_flow_parameters(FlowKind kind, core::CaseReader& c,
-                                    const FlowContext& context);
+FlowParameters read_flow_parameters(FlowKind kind, core::CaseReader& c, const FlowContext& context);
 // Every flow's [fluid.flow] keys, in registry order.
 std::vector<core::KeySpec> flow_parameter_keys();
 

@@ -69,8 +69,8 @@ const core::NumberKey amplitude_key{"fluid.flow.amplitude", kDefaults.amplitude,
                                     core::NumberRule::any(), "m/s", "(oscillating) U₁"};
 const core::NumberKey frequency_key{"fluid.flow.angular_frequency", kDefaults.angular_frequency,
                                     core::NumberRule::positive(), "rad/s", "(oscillating) ω"};
-const core::NumberKey phase_key{"fluid.flow.phase", kDefaults.phase, core::NumberRule::any(),
-                                "rad", "(oscillating) φ"};
+const core::NumberKey phase_key{"fluid.flow.phase", kDefaults.phase, core::NumberRule::any(), "rad",
+                                "(oscillating) φ"};
 }  // namespace
 
 std::vector<core::KeySpec> OscillatingFlowParameters::keys() {
@@ -78,8 +78,7 @@ std::vector<core::KeySpec> OscillatingFlowParameters::keys() {
           phase_key.spec()};
 }
 
-OscillatingFlowParameters OscillatingFlowParameters::read(core::CaseReader& c,
-                                                          const FlowContext&) {
+OscillatingFlowParameters OscillatingFlowParameters::read(core::CaseReader& c, const FlowContext&) {
   OscillatingFlowParameters p;
   p.direction = c.get(direction_key);
   if (p.direction.norm() == 0) c.fail(direction_key.key, "must not be the zero vector");

@@ -10,23 +10,22 @@
 
 #include "core/case_keys.hpp"
 #include "core/case_reader.hpp"
-#include "flows/flow_info.hpp"
 #include "flows/flow_field.hpp"
+#include "flows/flow_info.hpp"
 
 namespace riley::flows {
 
 class OscillatingFlow;
 
 struct OscillatingFlowParameters {
-  static constexpr FlowInfo info{"oscillating",
-                                "u = e (U₀ + U₁ sin(ω t + φ)), uniform in space"};
+  static constexpr FlowInfo info{"oscillating", "u = e (U₀ + U₁ sin(ω t + φ)), uniform in space"};
   using Flow = OscillatingFlow;
 
-  Vec3 direction = Vec3(1, 0, 0);  // e (normalized on construction; must be nonzero)
-  double mean_velocity = 0.0;      // U0 (m/s)
-  double amplitude = 1.0;          // U1 (m/s)
-  double angular_frequency = 1.0;  // ω (rad/s), positive
-  double phase = 0.0;              // φ (rad)
+  Vec3 direction = Vec3(1, 0, 0);            // e (normalized on construction; must be nonzero)
+  double mean_velocity = 0.0;                // U0 (m/s)
+  double amplitude = 1.0;                    // U1 (m/s)
+  double angular_frequency = 1.0;            // ω (rad/s), positive
+  double phase = 0.0;                        // φ (rad)
   static std::vector<core::KeySpec> keys();  // its [fluid.flow] keys
   static OscillatingFlowParameters read(core::CaseReader& c, const FlowContext& context);
 };

@@ -70,9 +70,8 @@ const SolidBodyRotationParameters kDefaults{};
 const core::VectorKey angular_velocity_key{"fluid.flow.angular_velocity",
                                            kDefaults.angular_velocity, core::NumberRule::any(),
                                            "rad/s", "(solid_body_rotation) Ω; u = Ω × (x − c)"};
-const core::VectorKey center_key{"fluid.flow.center", kDefaults.axis_point,
-                                 core::NumberRule::any(), "m",
-                                 "(solid_body_rotation) c, a point on the axis"};
+const core::VectorKey center_key{"fluid.flow.center", kDefaults.axis_point, core::NumberRule::any(),
+                                 "m", "(solid_body_rotation) c, a point on the axis"};
 const core::NumberKey length_key{"fluid.flow.length_scale", kDefaults.length_scale,
                                  core::NumberRule::positive(), "m",
                                  "(solid_body_rotation) L (U = |Ω| L)"};

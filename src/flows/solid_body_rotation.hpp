@@ -10,16 +10,17 @@
 
 #include "core/case_keys.hpp"
 #include "core/case_reader.hpp"
-#include "flows/flow_info.hpp"
 #include "flows/flow_field.hpp"
+#include "flows/flow_info.hpp"
 
 namespace riley::flows {
 
 class SolidBodyRotation;
 
 struct SolidBodyRotationParameters {
-  static constexpr FlowInfo info{"solid_body_rotation",
-                                "u = Ω × (x − c), a fluid turning as a rigid body (Candelier et al. 2004)"};
+  static constexpr FlowInfo info{
+      "solid_body_rotation",
+      "u = Ω × (x − c), a fluid turning as a rigid body (Candelier et al. 2004)"};
   using Flow = SolidBodyRotation;
 
   Vec3 angular_velocity = Vec3(0, 0, 1);  // Ω (rad/s)

@@ -129,8 +129,7 @@ std::vector<core::KeySpec> TaylorGreenParameters::keys() {
   return {form_key.spec(), velocity_key.spec(), wavenumber_key.spec()};
 }
 
-TaylorGreenParameters TaylorGreenParameters::read(core::CaseReader& c,
-                                                  const FlowContext& context) {
+TaylorGreenParameters TaylorGreenParameters::read(core::CaseReader& c, const FlowContext& context) {
   TaylorGreenParameters p;
   p.form = c.get(form_key, taylor_green_forms);
   p.velocity = c.get(velocity_key);

@@ -11,12 +11,12 @@
 //   u = U (sin kx cos ky cos kz, −cos kx sin ky cos kz, 0),  ∂u/∂t = 0.
 #include <vector>
 
+#include <array>
+#include <string_view>
 #include "core/case_keys.hpp"
 #include "core/case_reader.hpp"
 #include "core/named_choice.hpp"
 #include "flows/flow_info.hpp"
-#include <array>
-#include <string_view>
 
 #include "flows/flow_field.hpp"
 
@@ -30,7 +30,8 @@ class TaylorGreenFlow;
 
 struct TaylorGreenParameters {
   static constexpr FlowInfo info{"taylor_green",
-                                "Taylor–Green vortices: the decaying 2D Navier–Stokes solution or a frozen 3D cell, periodic box of side 2π/k"};
+                                 "Taylor–Green vortices: the decaying 2D Navier–Stokes solution or "
+                                 "a frozen 3D cell, periodic box of side 2π/k"};
   using Flow = TaylorGreenFlow;
 
   TaylorGreenForm form = TaylorGreenForm::decaying_2d;

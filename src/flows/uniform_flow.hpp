@@ -5,16 +5,15 @@
 
 #include "core/case_keys.hpp"
 #include "core/case_reader.hpp"
-#include "flows/flow_info.hpp"
 #include "flows/flow_field.hpp"
+#include "flows/flow_info.hpp"
 
 namespace riley::flows {
 
 class UniformFlow;
 
 struct UniformFlowParameters {
-  static constexpr FlowInfo info{"uniform",
-                                "u = U₀, constant (U₀ = 0: a quiescent fluid)"};
+  static constexpr FlowInfo info{"uniform", "u = U₀, constant (U₀ = 0: a quiescent fluid)"};
   using Flow = UniformFlow;
 
   Vec3 velocity = Vec3::Zero();  // U0 (m/s)

@@ -27,8 +27,7 @@ using HistoryKernels = core::ModelList<BassetKernel>;  // the default first
 using HistoryKernel = core::ModelId<HistoryKernels>;
 
 inline const HistoryKernelInfo& history_kernel_info(HistoryKernel kernel) {
-  return kernel.visit(
-      [](auto model) -> const HistoryKernelInfo& { return decltype(model)::info; });
+  return kernel.visit([](auto model) -> const HistoryKernelInfo& { return decltype(model)::info; });
 }
 
 }  // namespace riley::history

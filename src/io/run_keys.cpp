@@ -37,9 +37,8 @@ const core::NumberKey& fluid_viscosity_key() {
 }
 
 const core::TextKey& output_directory_key() {
-  static const core::TextKey key{
-      "output.directory", core::computed_default("out/<case file name>"),
-      "output directory (created); --output DIR sets it"};
+  static const core::TextKey key{"output.directory", core::computed_default("out/<case file name>"),
+                                 "output directory (created); --output DIR sets it"};
   return key;
 }
 

@@ -39,6 +39,25 @@ struct UnstructuredGrid {
   std::vector<DataArray> cell_data;
 };
 
+// A grid of simplices (triangles: 3 nodes per cell, tetrahedra: 4): `points` x, y, z per point,
+// `connectivity` the point indices cell after cell. The one place the offsets and cell types of
+// Riley's meshes, fields and wall surfaces are written.
+template <class Index>
+UnstructuredGrid simplex_grid(std::vector<double> points, std::span<const Index> connectivity,
+                              int nodes_per_cell) {
+  UnstructuredGrid grid;
+  grid.points = std::move(points);
+  grid.connectivity.assign(connectivity.begin(), connectivity.end());
+  const std::size_t cells = connectivity.size() / static_cast<std::size_t>(nodes_per_cell);
+  grid.offsets.resize(cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    grid.offsets[c] = static_cast<std::int64_t>((c + 1) * static_cast<std::size_t>(nodes_per_cell));
+  }
+  grid.types.assign(cells, static_cast<std::uint8_t>(nodes_per_cell == 3 ? CellType::triangle
+                                                                         : CellType::tetrahedron));
+  return grid;
+}
+
 void write_vtp(const std::filesystem::path& path, const PolyData& data);
 void write_vtu(const std::filesystem::path& path, const UnstructuredGrid& grid);
 

@@ -280,7 +280,7 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
       const double a = radius[i];
       const double volume = core::sphere_volume(a);
       const double mass = (density[i] + added_mass * rho_f) * volume;  // m_p + C_A m_f
-      const double cb = history_on * 6.0 * a * a * sqrt_pi_rho_mu;  // C_B
+      const double cb = history_on * 6.0 * a * a * sqrt_pi_rho_mu;     // C_B
       const double fa = faxen * a * a;
       const double inv = 1.0 / (mass + cb * w0);
       double utx = b.u[0][i];
@@ -424,14 +424,13 @@ void MreIntegrator::compute_forces(std::size_t g, std::size_t count, const Scrat
         slip[d] = laplacian ? faxen_slip(u, v, a, b.lap[d][i]) : u - v;
       }
       const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
-      const double drag =
-          drag_rate(drag_law, shape, mu, a, diameter_reynolds_number(a, speed, nu));
+      const double drag = drag_rate(drag_law, shape, mu, a, diameter_reynolds_number(a, speed, nu));
       for (int d = 0; d < 3; ++d) {
         const double acceleration = b.du_dt[d][i];
-        const double added =
-            laplacian ? added_mass_explicit_force(added_mass * fluid_mass, a, acceleration,
-                                                  b.dlap_dt[d][i])
-                      : added_mass_explicit_force(added_mass * fluid_mass, acceleration);
+        const double added = laplacian
+                                 ? added_mass_explicit_force(added_mass * fluid_mass, a,
+                                                             acceleration, b.dlap_dt[d][i])
+                                 : added_mass_explicit_force(added_mass * fluid_mass, acceleration);
         force[d] = weight_minus_buoyancy(particle_mass, buoyancy * fluid_mass, gravity[d]) +
                    undisturbed_flow_force(undisturbed * fluid_mass, acceleration) + added +
                    drag * slip[d];

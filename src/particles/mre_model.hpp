@@ -17,14 +17,14 @@ struct FluidProperties {
 };
 
 struct ForceModel {
-  Vec3 gravity{0, 0, -9.81};  // g (m/s²)
-  bool buoyancy = true;       // F_W = (m_p − m_f) g; without buoyancy m_p g
-  DragLaw drag;  // the first of DragLaws: Stokes
+  Vec3 gravity{0, 0, -9.81};     // g (m/s²)
+  bool buoyancy = true;          // F_W = (m_p − m_f) g; without buoyancy m_p g
+  DragLaw drag;                  // the first of DragLaws: Stokes
   bool undisturbed_flow = true;  // F_U = m_f Du/Dt (pressure gradient and viscous stress)
   bool added_mass = true;        // F_A = ½ m_f (Du/Dt − dv/dt), Auton et al. (1988) form
-  ShearLiftLaw shear_lift;  // none
-  SpinLiftLaw spin_lift;    // none
-  TorqueLaw torque;         // none; any other law tracks the particles' rotation
+  ShearLiftLaw shear_lift;       // none
+  SpinLiftLaw spin_lift;         // none
+  TorqueLaw torque;              // none; any other law tracks the particles' rotation
   bool faxen = false;     // Faxén corrections a²Δu/6 (drag, history) and a²Δu/10 (added mass)
   double sphericity = 1;  // for the drag laws that take it (ganser, chien)
 };

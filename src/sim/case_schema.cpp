@@ -51,12 +51,17 @@ std::string quoted_names(const std::vector<std::string_view>& names) {
   return text;
 }
 
-// Markdown cells: a '|' would end the cell.
+// Markdown cells: a '|' would end the cell, a '<' start an HTML tag.
 std::string cell(std::string_view text) {
   std::string out;
   for (char ch : text) {
-    if (ch == '|') out += "\\|";
-    else out += ch;
+    if (ch == '|') {
+      out += "\\|";
+    } else if (ch == '<') {
+      out += "&lt;";
+    } else {
+      out += ch;
+    }
   }
   return out;
 }
@@ -84,22 +89,25 @@ std::string json_string(std::string_view text) {
 }  // namespace
 
 const core::KeyGroup& run_key_group() {
-  static const core::KeyGroup group{"run", "[simulation] and [output] directory",
-                                    {simulation_type_key().spec(),
-                                     io::output_directory_key().spec()}};
+  static const core::KeyGroup group{
+      "run",
+      "[simulation] and [output] directory",
+      {simulation_type_key().spec(), io::output_directory_key().spec()}};
   return group;
 }
 
 const core::KeyGroup& time_key_group() {
   static const core::KeyGroup group{
-      "time", "[time]",
+      "time",
+      "[time]",
       {io::time_start_key().spec(), io::time_end_key().spec(), io::time_step_key().spec()}};
   return group;
 }
 
 const core::KeyGroup& fluid_properties_key_group() {
   static const core::KeyGroup group{
-      "fluid_properties", "[fluid]: density and viscosity",
+      "fluid_properties",
+      "[fluid]: density and viscosity",
       {io::fluid_density_key().spec(), io::fluid_viscosity_key().spec()}};
   return group;
 }
@@ -190,9 +198,8 @@ std::string group_markdown(const core::KeyGroup& group) {
   for (const core::KeySpec& k : group.keys) {
     const std::string fallback =
         k.default_is_value ? fmt::format("`{}`", k.default_text) : cell(k.default_text);
-    text += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.key,
-                        core::key_type_name(k.type), cell(k.unit), fallback, cell(k.rule),
-                        cell(k.doc));
+    text += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.key, core::key_type_name(k.type),
+                        cell(k.unit), fallback, cell(k.rule), cell(k.doc));
   }
   return text;
 }

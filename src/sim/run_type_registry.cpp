@@ -4,11 +4,8 @@ namespace riley::sim {
 
 const std::vector<RunType>& run_types() {
   static const std::vector<RunType> registry{
-      particles_run_type(),    // the default
-      fluid_run_type(),
-      dem_run_type(),
-      frozen_flow_run_type(),
-      coupled_run_type(),
+      particles_run_type(),  // the default
+      fluid_run_type(),     dem_run_type(), frozen_flow_run_type(), coupled_run_type(),
   };
   return registry;
 }

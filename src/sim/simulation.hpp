@@ -30,11 +30,11 @@ namespace riley::sim {
 
 // The time axis of a run.
 struct TimeLine {
-  double start = 0;        // s
-  double end = 0;          // s
-  double step = 0;         // the step of the loop (s): the fluid step, or the particle step
-  long step_count = 0;     // steps of the loop
-  bool steady = false;     // one steady solve (step_count 1, no time advance, no progress line)
+  double start = 0;     // s
+  double end = 0;       // s
+  double step = 0;      // the step of the loop (s): the fluid step, or the particle step
+  long step_count = 0;  // steps of the loop
+  bool steady = false;  // one steady solve (step_count 1, no time advance, no progress line)
 
   // t at the end of step n: start + n step, as the particle engine counts it.
   double time_of(long n) const;
@@ -43,10 +43,10 @@ struct TimeLine {
 // What the summary lines are made of.
 struct RunReport {
   bool interrupted = false;
-  long steps = 0;             // steps done
-  double time = 0;            // s, at the end of the last step done
-  double loop_seconds = 0;    // wall time of the time loop with its outputs (s)
-  double total_seconds = 0;   // ... and of the final outputs (s)
+  long steps = 0;            // steps done
+  double time = 0;           // s, at the end of the last step done
+  double loop_seconds = 0;   // wall time of the time loop with its outputs (s)
+  double total_seconds = 0;  // ... and of the final outputs (s)
   const core::PhaseTimers* phases = nullptr;
 };
 

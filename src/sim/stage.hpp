@@ -23,9 +23,9 @@ inline constexpr std::array<std::string_view, 6> slot_names{
     "fluid", "recovery", "particles", "backward_coupling", "outputs", "checkpoints"};
 
 struct StepState {
-  long step = 0;           // steps done: 0 before the first, n during and after step n
-  double time = 0;         // t at the end of step n (s); the start time at step 0
-  bool last = false;       // the run ends after this step (outputs and checkpoints only)
+  long step = 0;             // steps done: 0 before the first, n during and after step n
+  double time = 0;           // t at the end of step n (s); the start time at step 0
+  bool last = false;         // the run ends after this step (outputs and checkpoints only)
   bool interrupted = false;  // ... because of Ctrl-C or SIGTERM
 };
 

@@ -175,3 +175,22 @@ TEST(Cli, InterruptedRunLeavesCompleteFiles) {
     EXPECT_TRUE(fs::exists(vtp)) << vtp;
   }
 }
+
+TEST(Cli, KeysListsTheKeysOfARunType) {
+  const Result json = run("keys --format json coupled");
+  ASSERT_EQ(json.status, 0) << json.output;
+  EXPECT_EQ(json.output.front(), '[');
+  EXPECT_NE(json.output.find("{\"key\":\"particles.substeps\",\"type\":\"integer\""),
+            std::string::npos);
+  EXPECT_NE(json.output.find("\"run_types\":[\"coupled\"]"), std::string::npos);
+  // A key of the particle runs only is not a coupled run's.
+  EXPECT_EQ(json.output.find("\"output.trajectories\""), std::string::npos);
+  const Result markdown = run("keys particles");
+  ASSERT_EQ(markdown.status, 0);
+  EXPECT_NE(markdown.output.find("| `forces.history.window` | number | s | 10 quadrature steps |"),
+            std::string::npos)
+      << markdown.output;
+  const Result bad = run("keys nonsense");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.output.find("unknown run type \"nonsense\""), std::string::npos) << bad.output;
+}

@@ -112,9 +112,8 @@ TEST(NormalImpact, DISABLED_ErrorsPrinted) {
           s.steps_per_contact = steps;
           s.adams_bashforth = ab2;
           const auto r = run_impact(s);
-          std::printf("%s %s e=%.1f steps=%4.0f rel.err=%+.2e\n",
-                      std::string(law.name()).c_str(), ab2 ? "AB2" : "VV ", e, steps,
-                      r.restitution / e - 1);
+          std::printf("%s %s e=%.1f steps=%4.0f rel.err=%+.2e\n", std::string(law.name()).c_str(),
+                      ab2 ? "AB2" : "VV ", e, steps, r.restitution / e - 1);
         }
       }
     }

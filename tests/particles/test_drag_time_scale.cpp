@@ -48,7 +48,8 @@ TEST(DragTimeScale, ExpectedSlipIsTheLargerOfReleaseSlipAndSettlingSpeed) {
   forces.drag = DragLaw::of<SchillerNaumannDrag>();
   forces.gravity = Vec3(0, 0, -9.81);
   const FluidProperties water{1000.0, 1e-6};
-  SettlingProblem p{DragModel{DragLaw::of<SchillerNaumannDrag>(), {}}, 1e-4, 2000.0, 1000.0, 1e-6, 9.81};
+  SettlingProblem p{
+      DragModel{DragLaw::of<SchillerNaumannDrag>(), {}}, 1e-4, 2000.0, 1000.0, 1e-6, 9.81};
   const double settling = terminal_velocity(p);
   EXPECT_NEAR(expected_slip_speed(forces, water, 1e-4, 2000.0, 0.0), settling, 1e-12);
   EXPECT_DOUBLE_EQ(expected_slip_speed(forces, water, 1e-4, 2000.0, 2.0), 2.0);

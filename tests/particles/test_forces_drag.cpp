@@ -53,8 +53,8 @@ TEST(DragLaws, SchillerNaumannSwitchAtRe1000) {
   // the code): f(1000⁻) = 1 + 0.15·1000^0.687 = 1 + 0.15·115.08004 = 18.26200583,
   // f(1000⁺) = 0.44·1000/24 = 18.33333333: a jump of +0.3906 %.
   const double below = drag_correction(DragModel{DragLaw::of<SchillerNaumannDrag>(), {}}, 1000.0);
-  const double above =
-      drag_correction(DragModel{DragLaw::of<SchillerNaumannDrag>(), {}}, std::nextafter(1000.0, 2000.0));
+  const double above = drag_correction(DragModel{DragLaw::of<SchillerNaumannDrag>(), {}},
+                                       std::nextafter(1000.0, 2000.0));
   EXPECT_NEAR(below, 18.2620058342, 18.3 * rel);
   EXPECT_NEAR(above / below - 1.0, 0.00390578668, 1e-9);
   // Elsewhere it is continuous: a relative step of 1e-9 in Re_d changes f by at most
@@ -94,7 +94,8 @@ TEST(DragLaws, GanserSphereAndNonsphereHandValues) {
   EXPECT_NEAR(ganser_newton_shape_factor(psi08), 2.98543282556, 3e-11);
   EXPECT_NEAR(cd(DragLaw::of<GanserDrag>(), 100.0, psi08), 1.52040323055, 1.5 * rel);
   // Not isometric, d_n/d_v = 1.2: K1 = 1/(0.4 + 0.745356) = 0.873090992; Re = 50:
-  EXPECT_NEAR(cd(DragLaw::of<GanserDrag>(), 50.0, ParticleShape{0.8, 1.2}), 2.10363912992, 2.1 * rel);
+  EXPECT_NEAR(cd(DragLaw::of<GanserDrag>(), 50.0, ParticleShape{0.8, 1.2}), 2.10363912992,
+              2.1 * rel);
 }
 
 TEST(DragLaws, ChienHandValues) {
@@ -102,7 +103,8 @@ TEST(DragLaws, ChienHandValues) {
   EXPECT_NEAR(cd(DragLaw::of<ChienDrag>(), 1.0), 30.4399900245, 30.4 * rel);
   EXPECT_NEAR(cd(DragLaw::of<ChienDrag>(), 100.0), 0.739990024482, 0.74 * rel);
   // ψ = 0.6: 67.289·e^{−3.018} = 67.289·0.04889892 = 3.290359; + 30/100
-  EXPECT_NEAR(cd(DragLaw::of<ChienDrag>(), 100.0, ParticleShape{0.6, 1.0}), 3.59035932468, 3.6 * rel);
+  EXPECT_NEAR(cd(DragLaw::of<ChienDrag>(), 100.0, ParticleShape{0.6, 1.0}), 3.59035932468,
+              3.6 * rel);
 }
 
 TEST(DragLaws, StokesLimits) {
@@ -113,14 +115,16 @@ TEST(DragLaws, StokesLimits) {
               0.15 * std::pow(re, 0.687) * 1.01);
   EXPECT_NEAR(drag_correction(DragLaw::of<HaiderLevenspielDrag>(), re), 1.0,
               0.1806 * std::pow(re, 0.6459) * 1.01);
-  EXPECT_NEAR(drag_correction(DragLaw::of<GanserDrag>(), re), 1.0, 0.1118 * std::pow(re, 0.6567) * 1.01);
+  EXPECT_NEAR(drag_correction(DragLaw::of<GanserDrag>(), re), 1.0,
+              0.1118 * std::pow(re, 0.6567) * 1.01);
   EXPECT_EQ(drag_correction(DragLaw::of<SchillerNaumannDrag>(), 0.0), 1.0);
   EXPECT_EQ(drag_correction(DragLaw::of<HaiderLevenspielDrag>(), 0.0), 1.0);
   EXPECT_EQ(drag_correction(DragLaw::of<GanserDrag>(), 0.0), 1.0);
   // Ganser for a nonsphere tends to 1/K1 (Stokes drag of the shape), Chien to 30/24 = 1.25 for
   // any shape (no Stokes limit: 25 % too much drag on a sphere at Re_d → 0).
   const ParticleShape psi08{0.8, 1.0};
-  EXPECT_NEAR(drag_correction(DragModel{DragLaw::of<GanserDrag>(), psi08}, 0.0), 1.0 / 0.927050983125, 1e-11);
+  EXPECT_NEAR(drag_correction(DragModel{DragLaw::of<GanserDrag>(), psi08}, 0.0),
+              1.0 / 0.927050983125, 1e-11);
   EXPECT_EQ(drag_correction(DragLaw::of<ChienDrag>(), 0.0), 1.25);
   EXPECT_EQ(drag_correction(DragLaw::of<ChienDrag>(), 0.0, 0.5), 1.25);
 }
@@ -128,7 +132,8 @@ TEST(DragLaws, StokesLimits) {
 TEST(DragLaws, SmoothLawsAreContinuous) {
   // |Δf/f| ≤ (d ln f / d ln Re_d)·|ΔRe_d/Re_d|; the local slope stays below 2 (at most ≈ 1.12, in
   // the transition to the Newton regime), so a 1e-9 step in Re_d may change f by < 2e-9.
-  for (const DragLaw law : {DragLaw::of<HaiderLevenspielDrag>(), DragLaw::of<GanserDrag>(), DragLaw::of<ChienDrag>()}) {
+  for (const DragLaw law :
+       {DragLaw::of<HaiderLevenspielDrag>(), DragLaw::of<GanserDrag>(), DragLaw::of<ChienDrag>()}) {
     for (double re = 1e-3; re < 1e5; re *= 1.7) {
       const double f0 = drag_correction(law, re);
       const double f1 = drag_correction(law, re * (1 + 1e-9));
@@ -152,7 +157,8 @@ TEST(DragForce, StokesDragAndReynoldsNumber) {
   EXPECT_NEAR(f(2), 6 * std::numbers::pi * 1e-7 * 1e-3, 1e-22);
   EXPECT_EQ(f(0), 0.0);
   // Schiller–Naumann at Re_d = 0.2: f = 1 + 0.15·0.2^0.687 = 1 + 0.15·0.3309845 = 1.049647669
-  const Vec3 f_sn = drag_force(DragModel{DragLaw::of<SchillerNaumannDrag>(), {}}, slip, 1e-4, 1000.0, 1e-6);
+  const Vec3 f_sn =
+      drag_force(DragModel{DragLaw::of<SchillerNaumannDrag>(), {}}, slip, 1e-4, 1000.0, 1e-6);
   EXPECT_NEAR(f_sn(2) / f(2), 1 + 0.15 * std::pow(0.2, 0.687), 1e-14);
   EXPECT_NEAR(f_sn(2) / f(2), 1.04964766937, 1e-10);
 }

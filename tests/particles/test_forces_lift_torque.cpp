@@ -117,7 +117,8 @@ TEST(RubinowKellerTorque, HandValueAndSplit) {
   const Vec3 expected = 8 * pi * mu * 1e-9 * (Vec3(0, 0, 1) - spin);
   EXPECT_NEAR((torque.at(spin) - expected).norm(), 0.0, 1e-24);
   EXPECT_NEAR(torque.at(Vec3(0, 0, 1)).norm(), 0.0, 1e-26);
-  EXPECT_EQ(hydrodynamic_torque(TorqueLaw::of<NoTorque>(), Vec3(0, 0, 2), 1e-3, mu).at(spin), Vec3::Zero());
+  EXPECT_EQ(hydrodynamic_torque(TorqueLaw::of<NoTorque>(), Vec3(0, 0, 2), 1e-3, mu).at(spin),
+            Vec3::Zero());
 }
 
 TEST(RubinowKellerTorque, ImplicitRelaxationToHalfTheVorticity) {

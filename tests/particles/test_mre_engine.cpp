@@ -35,8 +35,10 @@ particles::MreModel water(history::Method method = history::Method::none) {
 // is exact for a steady state: the tolerance 1e-9 is round-off over 10^4 steps.
 TEST(MreEngine, TerminalVelocityOfEveryDragLaw) {
   const double radius = 2e-4, density = 2650;
-  for (auto law : {particles::DragLaw::of<particles::StokesDrag>(), particles::DragLaw::of<particles::SchillerNaumannDrag>(),
-                   particles::DragLaw::of<particles::HaiderLevenspielDrag>(), particles::DragLaw::of<particles::GanserDrag>(),
+  for (auto law : {particles::DragLaw::of<particles::StokesDrag>(),
+                   particles::DragLaw::of<particles::SchillerNaumannDrag>(),
+                   particles::DragLaw::of<particles::HaiderLevenspielDrag>(),
+                   particles::DragLaw::of<particles::GanserDrag>(),
                    particles::DragLaw::of<particles::ChienDrag>()}) {
     particles::MreModel m = water();
     m.forces.drag = law;
@@ -56,8 +58,7 @@ TEST(MreEngine, TerminalVelocityOfEveryDragLaw) {
     problem.gravity = 9.81;
     const double expected = particles::terminal_velocity(problem);
     EXPECT_NEAR(-samples.back().velocity.z() / expected, 1.0, 1e-9)
-        << law.name()
-        << ": v = " << samples.back().velocity.z() << ", balance " << expected;
+        << law.name() << ": v = " << samples.back().velocity.z() << ", balance " << expected;
   }
 }
 

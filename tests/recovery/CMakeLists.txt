@@ -12,5 +12,5 @@ target_compile_definitions(test_recovery_convergence PRIVATE RILEY_TEST_SOURCE_D
 # globs the same file).
 riley_add_test(test_recover_command
   SOURCES test_recover_command.cpp ${CMAKE_SOURCE_DIR}/src/app/recover_command.cpp
-  DEPENDS riley_recovery riley_io OpenMP::OpenMP_CXX LABELS unit)
+  DEPENDS riley_recovery riley_fem riley_io OpenMP::OpenMP_CXX LABELS unit)
 target_compile_definitions(test_recover_command PRIVATE RILEY_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -4,3 +4,8 @@ riley_add_test(test_simulation SOURCES test_simulation.cpp DEPENDS riley_sim LAB
 riley_add_test(test_run_types SOURCES test_run_types.cpp DEPENDS riley_sim riley_mesh
   LABELS verification)
 target_compile_definitions(test_run_types PRIVATE RILEY_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+riley_add_test(test_case_schema SOURCES test_case_schema.cpp DEPENDS riley_sim LABELS unit)
+target_compile_definitions(test_case_schema PRIVATE RILEY_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The module layering of docs/developer-guide.md on the sources (no build dependency).
+riley_add_test(test_layering SOURCES test_layering.cpp LABELS unit)
+target_compile_definitions(test_layering PRIVATE RILEY_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

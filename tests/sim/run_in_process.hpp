@@ -16,11 +16,28 @@
 
 namespace riley::test {
 
+// The scratch directory of this test program (created, kept).
+inline std::filesystem::path sim_directory() {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("riley_sim_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// A fresh directory `name` in it for one run's outputs (emptied).
 inline std::filesystem::path sim_scratch(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("riley_sim_" + std::to_string(getpid())) / name;
+  const std::filesystem::path dir = sim_directory() / name;
   std::filesystem::remove_all(dir);
   return dir;
+}
+
+// [boundaries] of a box mesh (mesh.box or examples/recovery/cube.geo) with every face a wall.
+inline std::string box_walls() {
+  std::string text = "[boundaries]\n";
+  for (const char* face : {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"}) {
+    text += std::string(face) + " = \"wall\"\n";
+  }
+  return text;
 }
 
 // Runs the case `text` with its outputs in `out`; returns the exit status.

@@ -16,9 +16,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <set>
 #include <string>
+#include <variant>
 
+#include "dem/dem_output.hpp"
+#include "io/vtk_xml.hpp"
 #include "mesh/gmsh_runner.hpp"
 #include "sim/run_in_process.hpp"
 
@@ -37,9 +42,8 @@ fs::path source_directory() {
 
 // The unit cube of examples/recovery/cube.geo with n elements per side (boundaries x_min …).
 fs::path cube_mesh(int n) {
-  const fs::path out = sim_scratch("") / ("cube_" + std::to_string(n) + ".msh");
+  const fs::path out = riley::test::sim_directory() / ("cube_" + std::to_string(n) + ".msh");
   if (!fs::exists(out)) {
-    fs::create_directories(out.parent_path());
     riley::mesh::GmshJob job;
     job.geo_file = source_directory() / "examples" / "recovery" / "cube.geo";
     job.msh_file = out;
@@ -64,7 +68,7 @@ std::string settling_case(double dt, double end) {
 TEST(RunTypes, ParticlesSettleAsTheClosedFormAtSecondOrder) {
   const double mu = kRhoF * kNu;
   const double tau = (kRhoP + 0.5 * kRhoF) * 2 * kRadius * kRadius / (9 * mu);  // 6.667 ms
-  const double vt = (kRhoP - kRhoF) * 2 * kRadius * kRadius * kG / (9 * mu);   // 32.7 mm/s
+  const double vt = (kRhoP - kRhoF) * 2 * kRadius * kRadius * kG / (9 * mu);    // 32.7 mm/s
   const double end = 0.032;                                                     // ≈ 4.8 τ
   std::vector<double> v_errors, z_errors;
   for (const int steps : {100, 200, 400}) {
@@ -77,6 +81,8 @@ TEST(RunTypes, ParticlesSettleAsTheClosedFormAtSecondOrder) {
     v_errors.push_back(std::abs(numbers(columns["vz"]).back() + vt * (1 - e)));
     z_errors.push_back(std::abs(numbers(columns["z"]).back() + vt * (te - tau * (1 - e))));
   }
+  std::printf("settling: |Δv| %.3e %.3e %.3e, |Δz| %.3e %.3e %.3e m\n", v_errors[0], v_errors[1],
+              v_errors[2], z_errors[0], z_errors[1], z_errors[2]);
   for (const auto& errors : {v_errors, z_errors}) {
     // Adams–Bashforth 2 with a first-order start: second order (measured 2.0).
     EXPECT_GT(std::log2(errors[0] / errors[1]), 1.8) << errors[0] << " " << errors[1];
@@ -98,6 +104,7 @@ TEST(RunTypes, DemSphereReboundsWithTheSetRestitution) {
   // Thesis §A.1.1: within 1 %, as tests/dem/test_dem_cli.cpp: gravity's impulse during the
   // contact is g t_c ≈ 1.6e-3 m/s (0.3 % of the rebound speed), the time discretization ≤ 0.5 %
   // at 40 steps per contact (test_dem_impacts). Measured: 0.4988.
+  std::printf("restitution set 0.5, measured %.5f\n", -*rebound / *impact);
   EXPECT_NEAR(-*rebound / *impact, 0.5, 0.01 * 0.5);
   // The DEM records: one contact with the floor during the bounce, at least one row.
   const auto dem = read_columns(out / "dem.csv");
@@ -131,10 +138,13 @@ TEST(RunTypes, FluidHoldsTheUniformOscillatingFlowExactly) {
   const auto probes = read_columns(out / "probes.csv");
   const std::vector<double> t = numbers(probes.at("t")), ux = numbers(probes.at("ux"));
   ASSERT_EQ(t.size(), 10u);  // every step (forces_every = 1)
+  double largest = 0;
   for (std::size_t k = 0; k < t.size(); ++k) {
     // The discrete equations hold the uniform flow: only the solver's tolerance is left.
     EXPECT_NEAR(ux[k], kU * std::sin(2 * M_PI * t[k]), 1e-9) << "t = " << t[k];
+    largest = std::max(largest, std::abs(ux[k] - kU * std::sin(2 * M_PI * t[k])));
   }
+  std::printf("uniform oscillating flow: largest probe error %.2e m/s\n", largest);
   EXPECT_TRUE(fs::exists(out / "fluid" / "fluid_00000010.vtu"));
 }
 
@@ -216,14 +226,8 @@ cells = [4, 4, 4]
 upper = [0.1, 0.1, 0.1]
 [fluid.flow]
 type = "uniform"
-[boundaries]
-x_min = "wall"
-x_max = "wall"
-y_min = "wall"
-y_max = "wall"
-z_min = "wall"
-z_max = "wall"
-[particles]
+)" + riley::test::box_walls() +
+                           R"([particles]
 walls = "contact"
 [[particles.release]]
 lattice = { min = [0.02, 0.02, 0.03], max = [0.08, 0.08, 0.09], counts = [4, 4, 4] }
@@ -264,6 +268,82 @@ vtp = 0
   EXPECT_EQ(read_columns(out / "fates.csv").at("inside").back(), "64");
 }
 
+TEST(RunTypes, FrozenFlowRecordsImpactsAndWearOnADemWall) {
+  // Spheres settle in still water onto a triangulated [[dem.walls]] floor (a meshed square at
+  // z = 0, wear recorded) above the deposit floor of the box: every sphere lands (impact speed
+  // ≈ its settling speed), the analytic ones' impacts are recorded against the wall by name,
+  // and the wear map has the impacts' total: Σ ρ_p d_p U_n over the impacts of all particles
+  // (thesis Eq. A.3) spread on the faces' nodes, so its nodal values are positive where they land.
+  const fs::path floor = riley::test::sim_directory() / "floor.msh";
+  if (!fs::exists(floor)) {
+    riley::mesh::GmshJob job;
+    job.geo_file = source_directory() / "examples" / "recovery" / "square.geo";
+    job.msh_file = floor;
+    job.dimension = 2;
+    job.numbers = {{"L", 0.1}, {"n", 4.0}};
+    riley::mesh::run_gmsh(job);
+  }
+  const fs::path out = sim_scratch("frozen_wear");
+  const std::string text = R"([simulation]
+type = "frozen_flow"
+[time]
+end = 0.3
+step = 2e-5
+[fluid]
+density = 1000.0
+viscosity = 1e-6
+[mesh.box]
+cells = [4, 4, 4]
+lower = [0.0, 0.0, -0.01]
+upper = [0.1, 0.1, 0.09]
+[fluid.flow]
+type = "uniform"
+)" + riley::test::box_walls() +
+                           R"([[particles.release]]
+lattice = { min = [0.02, 0.02, 0.02], max = [0.08, 0.08, 0.04], counts = [3, 3, 1] }
+radius = 0.004
+density = 2500.0
+[forces]
+drag = "schiller_naumann"
+[forces.history]
+method = "none"
+[dem]
+young_modulus = 1e7
+restitution = 0.5
+friction = 0.3
+max_impact_speed = 1.0
+particle_contacts = false
+analytic_every = 1
+[[dem.walls]]
+name = "floor"
+type = "mesh"
+file = ")" + floor.string() +
+                           R"("
+wear = true
+[output]
+counts = 5000
+vtp = 0
+)";
+  ASSERT_EQ(run_in_process(text, out), 0);
+  const std::vector<riley::dem::ImpactRecord> impacts =
+      riley::dem::read_impacts_hdf5(out / "impacts.h5");
+  std::set<std::int64_t> landed;
+  for (const riley::dem::ImpactRecord& r : impacts) {
+    EXPECT_EQ(r.partner_id, -1);  // the wall of index 0, "floor"
+    EXPECT_GT(r.normal_velocity, 0.0);
+    landed.insert(r.particle_id);
+  }
+  std::printf("wear run: %zu impacts of %zu particles on the floor\n", impacts.size(),
+              landed.size());
+  EXPECT_EQ(landed.size(), 9u);  // every analytic particle hit the floor
+  const riley::io::VtkFileContents wear = riley::io::read_vtk_xml(out / "wear_floor.vtu");
+  ASSERT_EQ(wear.point_data.size(), 1u);
+  const auto& values = std::get<std::vector<double>>(wear.point_data[0].values);
+  EXPECT_GT(*std::max_element(values.begin(), values.end()), 0.0);
+  // Held by the wall: all nine are still inside, none deposited on the box's floor.
+  EXPECT_EQ(read_columns(out / "fates.csv").at("inside").back(), "9");
+}
+
 // ---- coupled ---------------------------------------------------------------------------------
 TEST(RunTypes, CoupledParticlesFollowTheOscillatingFlow) {
   // tests/coupling/test_coupled_cli.cpp: with Stokes drag, added mass and the undisturbed-flow
@@ -273,24 +353,16 @@ TEST(RunTypes, CoupledParticlesFollowTheOscillatingFlow) {
   const double a = 1e-3, rho_p = 150.0, mu = kRhoF * kNu, w = 2 * M_PI, t = 1.0;
   const double k = 9 * mu / (2 * a * a * (rho_p + kRhoF / 2));
   const double r = 3 * kRhoF / (2 * rho_p + kRhoF);
-  const double dx = r * kU * (1 - std::cos(w * t)) / w +
-                    k * (1 - r) * kU / (k * k + w * w) *
-                        (k * (1 - std::cos(w * t)) / w - std::sin(w * t) +
-                         w * (1 - std::exp(-k * t)) / k);
+  const double dx =
+      r * kU * (1 - std::cos(w * t)) / w +
+      k * (1 - r) * kU / (k * k + w * w) *
+          (k * (1 - std::cos(w * t)) / w - std::sin(w * t) + w * (1 - std::exp(-k * t)) / k);
   const fs::path out = sim_scratch("coupled_box");
-  std::string text = "[simulation]\ntype = \"coupled\"\n[mesh]\nfile = \"" +
-                     cube_mesh(2).string() +
+  std::string text = "[simulation]\ntype = \"coupled\"\n[mesh]\nfile = \"" + cube_mesh(2).string() +
                      "\"\n[time]\nend = 1.0\nstep = 0.0125\n[fluid]\ndensity = 1000.0\n"
                      "viscosity = 1e-6\n" +
                      moving_box_faces() + "[fluid.solver]\npicard_tolerance = 1e-10\n";
-  text += R"([boundaries]
-x_min = "wall"
-x_max = "wall"
-y_min = "wall"
-y_max = "wall"
-z_min = "wall"
-z_max = "wall"
-[particles]
+  text += riley::test::box_walls() + R"([particles]
 substeps = 20
 [[particles.release]]
 positions = [[0.5, 0.5, 0.5]]
@@ -310,6 +382,8 @@ vtp = 0
   const double x = std::stod(particles.at("x")[0]), x0 = std::stod(particles.at("x0")[0]);
   // 80 fluid steps per period, 20 particle substeps: measured 3.4e-3 of the displacement (the
   // error is second order in the fluid step, test_coupled_cli.cpp); 5e-3 leaves a margin.
+  std::printf("coupled: x − x0 = %.6e m, closed form %.6e m, relative error %.2e\n", x - x0, dx,
+              std::abs(x - x0 - dx) / std::abs(dx));
   EXPECT_NEAR(x - x0, dx, 5e-3 * std::abs(dx));
   // fates.csv: the start and the end (counts = 0), not twice the end.
   EXPECT_EQ(read_columns(out / "fates.csv").at("t").size(), 2u);

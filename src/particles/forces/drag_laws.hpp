@@ -12,11 +12,8 @@
 
 namespace riley::particles {
 
-using DragLaws = core::ModelList<StokesDrag,             // the default
-                                 SchillerNaumannDrag,
-                                 HaiderLevenspielDrag,
-                                 GanserDrag,
-                                 ChienDrag>;
+using DragLaws = core::ModelList<StokesDrag,  // the default
+                                 SchillerNaumannDrag, HaiderLevenspielDrag, GanserDrag, ChienDrag>;
 using DragLaw = core::ModelId<DragLaws>;
 
 inline DragLaw drag_law_named(std::string_view name, std::string_view where = "") {

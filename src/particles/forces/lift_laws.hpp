@@ -12,8 +12,7 @@
 namespace riley::particles {
 
 using ShearLiftLaws = core::ModelList<NoLift,  // the default
-                                      SaffmanLift,
-                                      MeiLift>;
+                                      SaffmanLift, MeiLift>;
 using SpinLiftLaws = core::ModelList<NoLift,  // the default
                                      RubinowKellerLift>;
 using ShearLiftLaw = core::ModelId<ShearLiftLaws>;

@@ -53,7 +53,10 @@ const core::NumberKey max_impact_key{
     "largest expected impact (normal relative) speed: the shortest Hertz contact for the "
     "time-step checks (thesis §A.2)"};
 const core::IntegerKey steps_per_contact_key{"dem.steps_per_contact",
-                                             kDem.rule.steps_per_contact, 15, 100000, "",
+                                             kDem.rule.steps_per_contact,
+                                             15,
+                                             100000,
+                                             "",
                                              "N: recommended steps per shortest contact"};
 const core::NumberKey safety_key{"dem.safety_factor", kDem.rule.safety_factor,
                                  NumberRule::between(0.01, 1.0), "",
@@ -66,11 +69,18 @@ const core::IntegerListKey analytic_key{
     "store indices of the \"analytic\" particles whose impacts are recorded (thesis §A.4.1): "
     "releases in time order (stable), positions in order",
     "none"};
-const core::IntegerKey analytic_every_key{"dem.analytic_every", kDem.analytic_every, 0,
-                                          1'000'000'000, "",
+const core::IntegerKey analytic_every_key{"dem.analytic_every",
+                                          kDem.analytic_every,
+                                          0,
+                                          1'000'000'000,
+                                          "",
                                           "also every N-th particle is analytic (0: none)"};
 const core::IntegerKey summary_key{
-    "dem.output.summary", kDem.summary_every, 1, 1'000'000'000, "particle steps",
+    "dem.output.summary",
+    kDem.summary_every,
+    1,
+    1'000'000'000,
+    "particle steps",
     "steps between rows of dem.csv and fluxes.csv (and the last step)"};
 
 // ---- [[dem.materials]], [[dem.pairs]] -----------------------------------------------------------
@@ -102,8 +112,8 @@ const core::NumberKey pair_rolling_key{"dem.pairs[].rolling_friction",
 // ---- [[dem.walls]] ------------------------------------------------------------------------------
 const core::TextKey wall_name_key{"dem.walls[].name", core::computed_default("\"wall<i>\""),
                                   "name in outputs (impact partner, wear file)"};
-const core::ChoiceKey wall_type_key{"dem.walls[].type", {"plane", "cylinder", "mesh"},
-                                    core::required, "the wall's geometry"};
+const core::ChoiceKey wall_type_key{
+    "dem.walls[].type", {"plane", "cylinder", "mesh"}, core::required, "the wall's geometry"};
 const core::TextKey wall_material_key{"dem.walls[].material", "default",
                                       "material of the wall (a [[dem.materials]] name)"};
 const core::VectorKey wall_velocity_key{
@@ -124,8 +134,8 @@ const core::VectorKey wall_normal_key{
     "plane: normal (normalized on input, ≠ 0) pointing to the particles' side"};
 const core::VectorKey wall_axis_key{"dem.walls[].axis", core::required, NumberRule::any(), "",
                                     "cylinder: axis direction (≠ 0)"};
-const core::NumberKey wall_radius_key{"dem.walls[].radius", core::required,
-                                      NumberRule::positive(), "m", "cylinder: R_c"};
+const core::NumberKey wall_radius_key{"dem.walls[].radius", core::required, NumberRule::positive(),
+                                      "m", "cylinder: R_c"};
 const core::FlagKey wall_inside_key{"dem.walls[].inside", true,
                                     "cylinder: particles inside (drum, pipe); false: outside"};
 const core::NumberKey wall_axial_min_key{"dem.walls[].axial_min",
@@ -138,17 +148,18 @@ const core::FileKey wall_file_key{
     "dem.walls[].file",
     "mesh: gmsh .msh file (relative to the case file): a surface mesh, or a volume mesh with "
     "boundary"};
-const core::TextKey wall_boundary_key{
-    "dem.walls[].boundary", "", "mesh: physical group of faces; \"\" for a surface mesh"};
+const core::TextKey wall_boundary_key{"dem.walls[].boundary", "",
+                                      "mesh: physical group of faces; \"\" for a surface mesh"};
 const core::FlagKey wall_wear_key{
     "dem.walls[].wear", false,
     "mesh: accumulate impact wear (thesis Eq. A.3) and write wear_<name>.vtu"};
 
-// ---- [[dem.flux]] ---------------------------------------------------------------------------------
+// ---- [[dem.flux]]
+// ---------------------------------------------------------------------------------
 const core::TextKey flux_name_key{"dem.flux[].name", core::computed_default("\"flux<i>\""),
                                   "name in fluxes.csv / fluxes.h5"};
-const core::ChoiceKey flux_type_key{"dem.flux[].type", {"rectangle", "mesh"}, "rectangle",
-                                    "the surface's geometry"};
+const core::ChoiceKey flux_type_key{
+    "dem.flux[].type", {"rectangle", "mesh"}, "rectangle", "the surface's geometry"};
 const core::VectorKey flux_center_key{"dem.flux[].center", core::required, NumberRule::any(), "m",
                                       "rectangle: centre c"};
 const core::VectorKey flux_u_key{"dem.flux[].half_u", core::required, NumberRule::any(), "m",
@@ -260,8 +271,9 @@ void read_flux(io::CaseFile& c, std::size_t i, dem::FluxCounter& fluxes) {
   } else {
     const std::filesystem::path file = c.get(flux_file_key.at(i));
     try {
-      fluxes.add_surface(name, std::make_shared<dem::TriangleSurface>(dem::TriangleSurface::from_gmsh(
-                                   file, c.get(flux_boundary_key.at(i)))));
+      fluxes.add_surface(
+          name, std::make_shared<dem::TriangleSurface>(
+                    dem::TriangleSurface::from_gmsh(file, c.get(flux_boundary_key.at(i)))));
     } catch (const core::InputError& e) {
       c.fail(flux_file_key.at(i).key, e.what());
     }
@@ -283,8 +295,8 @@ const core::KeyGroup& dem_key_group() {
     });
     for (const core::KeySpec& k :
          {particle_contacts_key.spec(), skin_key.spec(), max_impact_key.spec(),
-          steps_per_contact_key.spec(), safety_key.spec(), overlap_key.spec(),
-          analytic_key.spec(), analytic_every_key.spec(), summary_key.spec()}) {
+          steps_per_contact_key.spec(), safety_key.spec(), overlap_key.spec(), analytic_key.spec(),
+          analytic_every_key.spec(), summary_key.spec()}) {
       g.keys.push_back(k);
     }
     return g;
@@ -309,10 +321,9 @@ const core::KeyGroup& dem_walls_key_group() {
       "[[dem.walls]]: walls of the contact model (a plane, a cylinder or a triangulated mesh)",
       {wall_name_key.spec(), wall_type_key.spec(), wall_material_key.spec(),
        wall_velocity_key.spec(), wall_spin_key.spec(), wall_center_key.spec(),
-       wall_point_key.spec(), wall_normal_key.spec(), wall_axis_key.spec(),
-       wall_radius_key.spec(), wall_inside_key.spec(), wall_axial_min_key.spec(),
-       wall_axial_max_key.spec(), wall_file_key.spec(), wall_boundary_key.spec(),
-       wall_wear_key.spec()}};
+       wall_point_key.spec(), wall_normal_key.spec(), wall_axis_key.spec(), wall_radius_key.spec(),
+       wall_inside_key.spec(), wall_axial_min_key.spec(), wall_axial_max_key.spec(),
+       wall_file_key.spec(), wall_boundary_key.spec(), wall_wear_key.spec()}};
   return group;
 }
 

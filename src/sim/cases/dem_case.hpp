@@ -27,9 +27,9 @@ namespace riley::sim {
 struct DemCase {
   std::unique_ptr<dem::ContactModel> model;
   dem::FluxCounter fluxes;
-  double max_impact_speed = 1;      // m/s, for the time-step check (thesis §A.2)
-  dem::TimeStepRule rule;           // steps per contact, safety factor
-  double overlap_tolerance = 0.01;  // initial overlaps allowed, × radius
+  double max_impact_speed = 1;          // m/s, for the time-step check (thesis §A.2)
+  dem::TimeStepRule rule;               // steps per contact, safety factor
+  double overlap_tolerance = 0.01;      // initial overlaps allowed, × radius
   std::vector<int> release_materials;   // material of each [[particles.release]]
   std::vector<long long> analytic_ids;  // [dem] analytic_particles
   long analytic_every = 0;              // [dem] analytic_every: every N-th particle

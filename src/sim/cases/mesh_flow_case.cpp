@@ -37,19 +37,19 @@ const core::VectorKey box_upper_key{"mesh.box.upper", Vec3::Ones(), NumberRule::
                                     "the opposite corner (each component > lower)"};
 const core::NumberKey box_jitter_key{"mesh.box.jitter", 0.0, NumberRule::between(0.0, 0.3), "",
                                      "random displacement of the interior nodes, × a cell"};
-const core::IntegerKey box_seed_key{"mesh.box.seed", 1, 0, 1'000'000'000, "",
-                                    "seed of the jitter"};
+const core::IntegerKey box_seed_key{"mesh.box.seed", 1, 0, 1'000'000'000, "", "seed of the jitter"};
 const core::FileKey flow_file_key{
-    "flow.file", "VTU with the velocity at the mesh nodes (as `riley run` fluid cases write it): "
-                 "its points must be the mesh's nodes in order; give it or [fluid.flow]"};
+    "flow.file",
+    "VTU with the velocity at the mesh nodes (as `riley run` fluid cases write it): "
+    "its points must be the mesh's nodes in order; give it or [fluid.flow]"};
 const core::TextKey flow_velocity_key{"flow.velocity", "velocity",
                                       "name of the 3-component point-data array of flow.file"};
 
 }  // namespace
 
 const core::KeyGroup& recovery_key_group() {
-  static const core::KeyGroup group{"recovery", "flow.recovery: the derivatives of a mesh flow",
-                                    {recovery_key.spec()}};
+  static const core::KeyGroup group{
+      "recovery", "flow.recovery: the derivatives of a mesh flow", {recovery_key.spec()}};
   return group;
 }
 
@@ -58,8 +58,8 @@ const core::KeyGroup& tracking_mesh_key_group() {
       "tracking_mesh",
       "The mesh and the flow of a frozen_flow run: mesh.file or [mesh.box], flow.file or an "
       "analytic [fluid.flow]",
-      {fem::mesh_file_key().spec(), box_cells_key.spec(), box_lower_key.spec(), box_upper_key.spec(),
-       box_jitter_key.spec(), box_seed_key.spec(), flow_file_key.spec(),
+      {fem::mesh_file_key().spec(), box_cells_key.spec(), box_lower_key.spec(),
+       box_upper_key.spec(), box_jitter_key.spec(), box_seed_key.spec(), flow_file_key.spec(),
        flow_velocity_key.spec()}};
   return group;
 }
@@ -154,6 +154,5 @@ coupling::NodalFlowState read_flow_state(io::CaseFile& c, const mesh::Mesh& mesh
   auto recovery = read_recovery(c, mesh);
   return coupling::recover_flow_state(*recovery, velocity, 0.0, laplacian);
 }
-
 
 }  // namespace riley::sim

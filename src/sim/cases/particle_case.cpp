@@ -36,16 +36,14 @@ const core::ChoiceKey drag_key{
     "law, its doc and fitted range in `riley check`)"};
 const core::FlagKey undisturbed_key{"forces.undisturbed_flow", kForces.undisturbed_flow,
                                     "F_U = m_f Du/Dt"};
-const core::FlagKey added_mass_key{
-    "forces.added_mass", kForces.added_mass,
-    "F_A = ½ m_f (Du/Dt − dv/dt) (Auton form), implicit in dv/dt"};
+const core::FlagKey added_mass_key{"forces.added_mass", kForces.added_mass,
+                                   "F_A = ½ m_f (Du/Dt − dv/dt) (Auton form), implicit in dv/dt"};
 const core::ChoiceKey lift_key{"forces.lift", core::names_of(particles::ShearLiftLaws::names),
                                std::string(kForces.shear_lift.name()),
                                "shear lift (uses the fluid vorticity ∇×u)"};
-const core::ChoiceKey spin_lift_key{"forces.spin_lift",
-                                    core::names_of(particles::SpinLiftLaws::names),
-                                    std::string(kForces.spin_lift.name()),
-                                    "spin (Magnus) lift (needs forces.torque)"};
+const core::ChoiceKey spin_lift_key{
+    "forces.spin_lift", core::names_of(particles::SpinLiftLaws::names),
+    std::string(kForces.spin_lift.name()), "spin (Magnus) lift (needs forces.torque)"};
 const core::ChoiceKey torque_key{
     "forces.torque", core::names_of(particles::TorqueLaws::names),
     std::string(kForces.torque.name()),
@@ -70,17 +68,25 @@ const core::ChoiceKey kernel_key{
     std::string(kHistory.kernel_kind.name()),
     "the history kernel (history/history_kernels.hpp): \"basset\", K_B = s^(−1/2)"};
 const core::IntegerKey order_key{
-    "forces.history.order", kHistory.order, 1, 3, "",
+    "forces.history.order",
+    kHistory.order,
+    1,
+    3,
+    "",
     "order of the Lagrange interpolation in the Daitche quadrature; error O(h^(order+1))"};
 const core::IntegerKey substeps_key{"forces.history.quadrature_substeps",
-                                    kHistory.quadrature_substeps, 1, 100000, "",
+                                    kHistory.quadrature_substeps,
+                                    1,
+                                    100000,
+                                    "",
                                     "N_q: the quadrature step is h = N_q Δt (thesis §3.3.1)"};
-const core::NumberKey window_key{"forces.history.window",
-                                 core::computed_default("10 quadrature steps"),
-                                 NumberRule::positive(), "s",
-                                 "window length t_w (≥ one quadrature step)"};
+const core::NumberKey window_key{
+    "forces.history.window", core::computed_default("10 quadrature steps"), NumberRule::positive(),
+    "s", "window length t_w (≥ one quadrature step)"};
 const core::ChoiceKey stencil_key{
-    "forces.history.stencil", {"auto", "thesis", "positive_newest"}, "auto",
+    "forces.history.stencil",
+    {"auto", "thesis", "positive_newest"},
+    "auto",
     "points next to the newest one: \"thesis\" (App. B; with substeps and order ≥ 2 the "
     "newest weight turns negative for φ < 1/4), \"positive_newest\", \"auto\" (thesis "
     "without substepping); a choice that drops m_p + m_f/2 + C_B w_0 below 10 % is refused"};
@@ -89,9 +95,12 @@ const core::TextKey coefficients_key{
     "tail coefficients: \"I1\" (thesis Table F.1, m ≤ 10), \"I2t\" (Table F.2), "
     "\"van_hinsberg_2011\" (m = 10), \"riley_I1\" / \"riley_I2t\" (riley kernel-fit, "
     "m = 1…20), or \"file:PATH.toml\" (a table of `riley kernel-fit --output`)"};
-const core::IntegerKey exponentials_key{
-    "forces.history.exponentials", core::computed_default("10 (a file: its m)"), 1, 100, "",
-    "m, the number of exponentials of the tail"};
+const core::IntegerKey exponentials_key{"forces.history.exponentials",
+                                        core::computed_default("10 (a file: its m)"),
+                                        1,
+                                        100,
+                                        "",
+                                        "m, the number of exponentials of the tail"};
 
 // ---- [particles], [[particles.release]] --------------------------------------------------------
 const core::NumberKey particle_density_key{"particles.density", core::required,
@@ -100,9 +109,9 @@ const core::NumberKey particle_density_key{"particles.density", core::required,
 const core::NumberKey particle_radius_key{"particles.radius", core::required,
                                           NumberRule::positive(), "m",
                                           "particle radius a, default of every release"};
-const core::VectorListKey positions_key{
-    "particles.release[].positions", NumberRule::any(), "m",
-    "[[x, y, z], ...]; give either positions or a lattice", "–"};
+const core::VectorListKey positions_key{"particles.release[].positions", NumberRule::any(), "m",
+                                        "[[x, y, z], ...]; give either positions or a lattice",
+                                        "–"};
 const core::VectorKey lattice_min_key{"particles.release[].lattice.min", core::required,
                                       NumberRule::any(), "m", "a corner of the lattice's box"};
 const core::VectorKey lattice_max_key{"particles.release[].lattice.max", core::required,
@@ -112,19 +121,25 @@ const core::IntegerListKey lattice_counts_key{
     "[nx, ny, nz]: one particle at the centre of each of the nx·ny·nz equal cells of the box "
     "(at most 1e8 particles)"};
 const core::OtherKey release_velocity_key{
-    "particles.release[].velocity", core::KeyType::vector_or_table, "m/s", "\"fluid\"",
-    "\"fluid\" or [x, y, z]", "initial velocity: the fluid's at the position, or the vector"};
+    "particles.release[].velocity",
+    core::KeyType::vector_or_table,
+    "m/s",
+    "\"fluid\"",
+    "\"fluid\" or [x, y, z]",
+    "initial velocity: the fluid's at the position, or the vector"};
 const core::OtherKey release_spin_key{
-    "particles.release[].angular_velocity", core::KeyType::vector_or_table, "rad/s",
-    "\"fluid\"", "\"fluid\" or [x, y, z]",
+    "particles.release[].angular_velocity",
+    core::KeyType::vector_or_table,
+    "rad/s",
+    "\"fluid\"",
+    "\"fluid\" or [x, y, z]",
     "initial rotation (only with forces.torque): ½∇×u or the vector"};
 const core::NumberKey release_radius_key{"particles.release[].radius",
                                          core::computed_default("particles.radius"),
                                          NumberRule::positive(), "m", "radius of this release"};
-const core::NumberKey release_density_key{"particles.release[].density",
-                                          core::computed_default("particles.density"),
-                                          NumberRule::positive(), "kg/m^3",
-                                          "density of this release"};
+const core::NumberKey release_density_key{
+    "particles.release[].density", core::computed_default("particles.density"),
+    NumberRule::positive(), "kg/m^3", "density of this release"};
 const core::NumberKey release_time_key{
     "particles.release[].time", core::computed_default("time.start"), NumberRule::any(), "s",
     "release time (rounded to a time step), in [time.start, time.end)"};
@@ -132,13 +147,24 @@ const core::NumberKey release_time_key{
 // ---- [output] of the particle runs -------------------------------------------------------------
 const sim::ParticleOutputSettings kOutput{};
 const core::IntegerKey trajectories_key{
-    "output.trajectories", kOutput.trajectories_every, 0, 1'000'000'000, "steps",
+    "output.trajectories",
+    kOutput.trajectories_every,
+    0,
+    1'000'000'000,
+    "steps",
     "a row per particle in trajectories.csv every N steps (0: only at `times` and the end)"};
 const core::IntegerKey vtp_key{
-    "output.vtp", kOutput.vtp_every, 0, 1'000'000'000, "steps",
+    "output.vtp",
+    kOutput.vtp_every,
+    0,
+    1'000'000'000,
+    "steps",
     "a particles/particles_<step>.vtp file (indexed by particles.pvd) every N steps"};
-const core::IntegerKey statistics_key{"output.statistics", kOutput.statistics_every, 0,
-                                      1'000'000'000, "steps",
+const core::IntegerKey statistics_key{"output.statistics",
+                                      kOutput.statistics_every,
+                                      0,
+                                      1'000'000'000,
+                                      "steps",
                                       "a row of statistics.csv every N steps"};
 const core::NumberListKey times_key{"output.times", NumberRule::any(), "s",
                                     "extra output times (nearest step) for all outputs", "[]"};
@@ -162,8 +188,7 @@ const core::KeyGroup& history_key_group() {
       "[forces.history]: the Boussinesq–Basset force F_H = C_B d/dt ∫ K(t − τ)(u − v) dτ, "
       "C_B = 6a²√(πρ_f μ) (thesis Ch. 3)",
       {method_key.spec(), kernel_key.spec(), order_key.spec(), window_key.spec(),
-       exponentials_key.spec(), coefficients_key.spec(), substeps_key.spec(),
-       stencil_key.spec()}};
+       exponentials_key.spec(), coefficients_key.spec(), substeps_key.spec(), stencil_key.spec()}};
   return group;
 }
 
@@ -266,8 +291,7 @@ history::Settings read_history(io::CaseFile& c, double time_step) {
   return h;
 }
 
-void read_fluid_or_vector(io::CaseFile& c, const core::OtherKey& key, bool& of_fluid,
-                          Vec3& value) {
+void read_fluid_or_vector(io::CaseFile& c, const core::OtherKey& key, bool& of_fluid, Vec3& value) {
   if (c.kind(key.key) == io::ValueKind::array) {
     of_fluid = false;
     value = c.vector3(key.key, NumberRule::any(), key.unit);
@@ -375,9 +399,9 @@ std::vector<particles::Release> read_releases(io::CaseFile& c, const particles::
     release.density = c.get(release_density_key.at(r), default_density);
     release.time = c.get(release_time_key.at(r), start);
     if (release.time < start || release.time >= end) {
-      c.fail(release_time_key.at(r).key,
-             fmt::format("the release time must be in [time.start, time.end) = [{}, {})", start,
-                         end));
+      c.fail(
+          release_time_key.at(r).key,
+          fmt::format("the release time must be in [time.start, time.end) = [{}, {})", start, end));
     }
     read_fluid_or_vector(c, release_velocity_key.at(r), release.velocity_of_fluid,
                          release.velocity);

@@ -45,8 +45,7 @@ std::vector<Vec3> lattice_points(io::CaseFile& c, std::size_t release);
 std::vector<core::KeySpec> lattice_key_specs();
 
 // A key that is "fluid" (the default: of_fluid stays true) or a vector (of_fluid = false).
-void read_fluid_or_vector(io::CaseFile& c, const core::OtherKey& key, bool& of_fluid,
-                          Vec3& value);
+void read_fluid_or_vector(io::CaseFile& c, const core::OtherKey& key, bool& of_fluid, Vec3& value);
 
 // The key groups of the particle keys (docs/case-reference.md, `riley keys`).
 const core::KeyGroup& forces_key_group();

@@ -5,9 +5,9 @@
 namespace riley::sim {
 
 struct TimeAxis {
-  double start = 0;  // s
-  double end = 0;    // s
-  double step = 0;   // s
+  double start = 0;     // s
+  double end = 0;       // s
+  double step = 0;      // s
   long step_count = 0;  // ⌈(end − start)/step⌉
 };
 

@@ -6,9 +6,9 @@
 #include <array>
 #include <limits>
 
-#include "sim/cases/particle_case.hpp"
 #include "coupling/mesh_walls.hpp"
 #include "particles/drag_time_scale.hpp"
+#include "sim/cases/particle_case.hpp"
 
 namespace riley::sim {
 
@@ -30,9 +30,9 @@ const core::NumberKey rate_key{"injection[].rate", core::required, NumberRule::p
                                "(required for the random pattern)"};
 const core::NumberKey wall_gap_key{"injection[].wall_gap", 0.0, NumberRule::non_negative(), "m",
                                    "least distance of an injection point from the inlet's rim"};
-const core::NumberKey injection_start_key{"injection[].start",
-                                          core::computed_default("time.start"), NumberRule::any(),
-                                          "s", "injections at start, start + interval, … < end"};
+const core::NumberKey injection_start_key{"injection[].start", core::computed_default("time.start"),
+                                          NumberRule::any(), "s",
+                                          "injections at start, start + interval, … < end"};
 const core::NumberKey injection_end_key{"injection[].end", core::computed_default("time.end"),
                                         NumberRule::any(), "s", "no injection at or after it"};
 const core::NumberKey interval_key{"injection[].interval", 0.0, NumberRule::non_negative(), "s",
@@ -53,11 +53,14 @@ const core::NumberKey max_radius_key{"injection[].max_radius", core::required,
                                      NumberRule::positive(), "m", "largest radius (uniform)"};
 const core::NumberKey injection_density_key{"injection[].density", core::required,
                                             NumberRule::positive(), "kg/m^3", "ρ_p"};
-const core::OtherKey injection_velocity_key{
-    "injection[].velocity", core::KeyType::vector_or_table, "m/s", "\"fluid\"",
-    "\"fluid\" or [x, y, z]", "initial velocity: the fluid's, or the vector"};
-const core::IntegerKey seed_key{"injection[].seed", 1, 0, 1'000'000'000'000LL, "",
-                                "seed of the random pattern and sizes"};
+const core::OtherKey injection_velocity_key{"injection[].velocity",
+                                            core::KeyType::vector_or_table,
+                                            "m/s",
+                                            "\"fluid\"",
+                                            "\"fluid\" or [x, y, z]",
+                                            "initial velocity: the fluid's, or the vector"};
+const core::IntegerKey seed_key{"injection[].seed",  1,  0,
+                                1'000'000'000'000LL, "", "seed of the random pattern and sizes"};
 
 // ---- [[particles.release]] of tracked particles ---------------------------------------------
 const core::NumberKey tracked_radius_key{"particles.release[].radius", core::required,
@@ -65,8 +68,8 @@ const core::NumberKey tracked_radius_key{"particles.release[].radius", core::req
 const core::NumberKey tracked_density_key{"particles.release[].density", core::required,
                                           NumberRule::positive(), "kg/m^3", "ρ_p"};
 const core::NumberKey tracked_time_key{"particles.release[].time",
-                                       core::computed_default("time.start"), NumberRule::any(),
-                                       "s", "release time"};
+                                       core::computed_default("time.start"), NumberRule::any(), "s",
+                                       "release time"};
 
 // ---- [boundaries], particles.walls, [output] ----------------------------------------------------
 const core::ChoiceKey role_key{
@@ -74,13 +77,23 @@ const core::ChoiceKey role_key{
     "the role of every named boundary of the mesh: a particle whose centre leaves through an "
     "inlet or outlet has exited there, through a wall it is deposited there"};
 const core::ChoiceKey walls_key{
-    "particles.walls", {"deposit", "contact"}, "deposit",
+    "particles.walls",
+    {"deposit", "contact"},
+    "deposit",
     "\"deposit\": a particle is captured when its centre reaches a wall; \"contact\": the "
     "mesh's wall boundaries are DEM walls with the contact law and material of [dem] (then "
     "required)"};
-const core::IntegerKey counts_key{"output.counts", 10, 0, 1'000'000'000, "particle steps",
+const core::IntegerKey counts_key{"output.counts",
+                                  10,
+                                  0,
+                                  1'000'000'000,
+                                  "particle steps",
                                   "steps between rows of fates.csv (0: first and last only)"};
-const core::IntegerKey tracked_vtp_key{"output.vtp", 100, 0, 1'000'000'000, "particle steps",
+const core::IntegerKey tracked_vtp_key{"output.vtp",
+                                       100,
+                                       0,
+                                       1'000'000'000,
+                                       "particle steps",
                                        "steps between particle VTP files (particles.pvd; 0: none)"};
 
 coupling::InjectionSpec read_injection(io::CaseFile& c, std::size_t index, double start,
@@ -277,9 +290,9 @@ const core::KeyGroup& injection_key_group() {
       "moved into the domain along the inlet's normal by the particle's radius",
       {injection_boundary_key.spec(), pattern_key.spec(), spacing_key.spec(), rate_key.spec(),
        wall_gap_key.spec(), injection_start_key.spec(), injection_end_key.spec(),
-       interval_key.spec(), size_key.spec(), injection_radius_key.spec(),
-       geometric_std_key.spec(), min_radius_key.spec(), max_radius_key.spec(),
-       injection_density_key.spec(), injection_velocity_key.spec(), seed_key.spec()}};
+       interval_key.spec(), size_key.spec(), injection_radius_key.spec(), geometric_std_key.spec(),
+       min_radius_key.spec(), max_radius_key.spec(), injection_density_key.spec(),
+       injection_velocity_key.spec(), seed_key.spec()}};
   return group;
 }
 

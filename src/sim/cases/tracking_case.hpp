@@ -8,12 +8,12 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/cases/dem_case.hpp"
 #include "coupling/injection.hpp"
 #include "coupling/mesh_boundaries.hpp"
 #include "coupling/particle_tracker.hpp"
 #include "io/case_file.hpp"
 #include "particles/mre_model.hpp"
+#include "sim/cases/dem_case.hpp"
 #include "sim/outputs/tracking_outputs.hpp"
 
 namespace riley::sim {

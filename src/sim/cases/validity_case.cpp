@@ -26,8 +26,9 @@ namespace {
 
 const core::NumberKey velocity_scale_key{
     "validity.velocity_scale", core::computed_default("the flow's U"), NumberRule::non_negative(),
-    "m/s", "U: velocity scale of the flow near the particles; U/L is the velocity-gradient scale "
-           "(thesis Eq. 2.3)"};
+    "m/s",
+    "U: velocity scale of the flow near the particles; U/L is the velocity-gradient scale "
+    "(thesis Eq. 2.3)"};
 const core::NumberKey length_scale_key{
     "validity.length_scale", core::computed_default("the flow's L"), NumberRule::positive(), "m",
     "L: the smallest scale of the flow the particles see"};
@@ -37,18 +38,21 @@ const core::NumberKey time_scale_key{
     NumberRule::positive(), "s", "T"};
 const core::NumberKey slip_key{
     "validity.slip_velocity", core::computed_default("estimated"), NumberRule::non_negative(),
-    "m/s", "W = |u − v| if known; otherwise the larger of the flow-driven drift (thesis Eq. "
-           "2.89/2.97) and the Stokes settling velocity (Eq. 2.76)"};
+    "m/s",
+    "W = |u − v| if known; otherwise the larger of the flow-driven drift (thesis Eq. "
+    "2.89/2.97) and the Stokes settling velocity (Eq. 2.76)"};
 const core::ChoiceKey phase_key{
-    "validity.fluid_phase", {"auto", "liquid", "gas"}, "auto",
+    "validity.fluid_phase",
+    {"auto", "liquid", "gas"},
+    "auto",
     "\"auto\": a gas when ρ_f < 100 kg/m³; rarefaction (Kn) is checked only for gases"};
 const core::NumberKey temperature_key{
     "validity.temperature", core::computed_default("293.15 (stated in the report)"),
     NumberRule::positive(), "K",
     "θ, for Brownian diffusion D = kθ/(6πμa) (Eq. 2.69) and the gas mean free path"};
-const core::NumberKey free_path_key{"validity.mean_free_path",
-                                    core::computed_default("from kinetic theory for a gas"),
-                                    NumberRule::positive(), "m", "λ of the gas, Kn = λ/a (Eq. 2.60)"};
+const core::NumberKey free_path_key{
+    "validity.mean_free_path", core::computed_default("from kinetic theory for a gas"),
+    NumberRule::positive(), "m", "λ of the gas, Kn = λ/a (Eq. 2.60)"};
 const ValidityHints kHints{};
 const core::NumberKey gas_pressure_key{
     "validity.gas_pressure", kHints.gas_pressure, NumberRule::positive(), "Pa",
@@ -90,11 +94,11 @@ const core::KeyGroup& validity_key_group() {
       "validity",
       "[validity]: what the applicability report (riley check, and the report that opens a "
       "particles run) cannot read from the case; every key is optional",
-      {velocity_scale_key.spec(), length_scale_key.spec(), time_scale_key.spec(),
-       slip_key.spec(), phase_key.spec(), temperature_key.spec(), free_path_key.spec(),
-       gas_pressure_key.spec(), gas_constant_key.spec(), volume_key.spec(),
-       kolmogorov_key.spec(), taylor_key.spec(), integral_length_key.spec(),
-       integral_time_key.spec(), size_spread_key.spec(), shape_key.spec()}};
+      {velocity_scale_key.spec(), length_scale_key.spec(), time_scale_key.spec(), slip_key.spec(),
+       phase_key.spec(), temperature_key.spec(), free_path_key.spec(), gas_pressure_key.spec(),
+       gas_constant_key.spec(), volume_key.spec(), kolmogorov_key.spec(), taylor_key.spec(),
+       integral_length_key.spec(), integral_time_key.spec(), size_spread_key.spec(),
+       shape_key.spec()}};
   return group;
 }
 

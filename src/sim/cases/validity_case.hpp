@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/cases/particle_case.hpp"
 #include "io/case_file.hpp"
+#include "sim/cases/particle_case.hpp"
 #include "validity/report.hpp"
 
 namespace riley::sim {

@@ -20,13 +20,13 @@
 #include "coupling/particle_tracker.hpp"
 #include "fem/fluid_case.hpp"
 #include "fem/fluid_solver.hpp"
+#include "sim/case_schema.hpp"
 #include "sim/cases/mesh_flow_case.hpp"
 #include "sim/cases/particle_case.hpp"
 #include "sim/cases/tracking_case.hpp"
 #include "sim/outputs/dem_records.hpp"
 #include "sim/outputs/fluid_outputs.hpp"
 #include "sim/outputs/tracking_outputs.hpp"
-#include "sim/case_schema.hpp"
 #include "sim/run_type_registry.hpp"
 #include "sim/stages/flow_recovery_stage.hpp"
 #include "sim/stages/fluid_stage.hpp"
@@ -38,7 +38,11 @@ namespace {
 
 const core::IntegerKey& substeps_key() {
   static const core::IntegerKey key{
-      "particles.substeps", 1, 1, 1'000'000, "",
+      "particles.substeps",
+      1,
+      1,
+      1'000'000,
+      "",
       "particle steps per fluid step: the particle step is time.step / substeps; below τ_D of "
       "every release and, with [dem], the Hertz limit (errors name this key)"};
   return key;
@@ -98,8 +102,8 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   auto recovery = read_recovery(c, mesh);
   const std::vector<fem::BoundaryCondition> conditions = fem::resolve_boundaries(c, fc, mesh);
   std::vector<LocatedProbe> probes = check_fluid_outputs(c, fc, mesh, conditions);
-  const auto& boundaries = sim.keep(std::make_unique<coupling::MeshBoundaries>(
-      mesh, read_boundary_roles(c, contact_walls)));
+  const auto& boundaries = sim.keep(
+      std::make_unique<coupling::MeshBoundaries>(mesh, read_boundary_roles(c, contact_walls)));
 
   auto& solver = sim.keep(std::make_unique<fem::FluidSolver>(mesh, fc.settings, conditions));
   solver.set_time(fc.start_time);
@@ -128,8 +132,8 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
       solver.unknown_count(), fc.step_count, fluid_step, substeps, tracker.planned_count(),
       solver.linear_solver_description());
 
-  auto& fluid = sim.add<FluidStage>(Slot::fluid, solver, fc, FluidSteps::all_equal,
-                                   context.output_directory);
+  auto& fluid =
+      sim.add<FluidStage>(Slot::fluid, solver, fc, FluidSteps::all_equal, context.output_directory);
   recovery_stage->set_tracker(tracker);
   sim.add_stage(Slot::recovery, std::move(recovery_stage));
   auto& particles = sim.add<TrackedParticles>(Slot::particles, tracker);
@@ -151,20 +155,23 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   return run;
 }
 
-}  // namespace
-
-namespace {
 std::vector<const core::KeyGroup*> key_groups() {
-  static const core::KeyGroup coupled{"coupled",
-                                      "The particle substeps of a coupled run",
-                                      {substeps_key().spec()}};
-  return {&fem::fluid_key_group(),      &fem::fluid_solver_key_group(),
-          &fem::fluid_boundary_key_group(), &fem::fluid_output_key_group(),
-          &coupled,                     &recovery_key_group(),
-          &tracking_key_group(),        &injection_key_group(),
-          &forces_key_group(),          &history_key_group(),
-          &dem_key_group(),             &dem_materials_key_group(),
-          &dem_walls_key_group(),       &dem_flux_key_group()};
+  static const core::KeyGroup coupled{
+      "coupled", "The particle substeps of a coupled run", {substeps_key().spec()}};
+  return {&fem::fluid_key_group(),
+          &fem::fluid_solver_key_group(),
+          &fem::fluid_boundary_key_group(),
+          &fem::fluid_output_key_group(),
+          &coupled,
+          &recovery_key_group(),
+          &tracking_key_group(),
+          &injection_key_group(),
+          &forces_key_group(),
+          &history_key_group(),
+          &dem_key_group(),
+          &dem_materials_key_group(),
+          &dem_walls_key_group(),
+          &dem_flux_key_group()};
 }
 }  // namespace
 

@@ -7,11 +7,11 @@
 #include <fmt/format.h>
 
 #include "core/log.hpp"
+#include "sim/case_schema.hpp"
 #include "sim/cases/dem_case.hpp"
 #include "sim/cases/particle_case.hpp"
 #include "sim/outputs/dem_records.hpp"
 #include "sim/outputs/particle_outputs.hpp"
-#include "sim/case_schema.hpp"
 #include "sim/run_type_registry.hpp"
 #include "sim/stages/particle_stages.hpp"
 
@@ -49,8 +49,8 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   sim.write_resolved_case(c);
   sim.add<ParticleOutputs>(Slot::outputs, context.output_directory, kept.output,
                            TrajectoryColumns::motion_and_spin, particles);
-  auto& records =
-      sim.add<DemRecords>(Slot::outputs, context.output_directory, dem, particles, kept.output.steps);
+  auto& records = sim.add<DemRecords>(Slot::outputs, context.output_directory, dem, particles,
+                                      kept.output.steps);
   sim.set_summary([&integrator, &records, &dem](const RunReport& r) {
     const double wall = r.loop_seconds;
     return std::vector<std::string>{fmt::format(
@@ -62,21 +62,24 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   return run;
 }
 
-}  // namespace
-
-namespace {
 std::vector<const core::KeyGroup*> key_groups() {
-  return {&fluid_properties_key_group(), &analytic_flow_key_group(), &particle_key_group(),
-          &forces_key_group(),           &history_key_group(),       &particle_output_key_group(),
-          &dem_key_group(),              &dem_materials_key_group(), &dem_walls_key_group(),
+  return {&fluid_properties_key_group(),
+          &analytic_flow_key_group(),
+          &particle_key_group(),
+          &forces_key_group(),
+          &history_key_group(),
+          &particle_output_key_group(),
+          &dem_key_group(),
+          &dem_materials_key_group(),
+          &dem_walls_key_group(),
           &dem_flux_key_group()};
 }
 }  // namespace
 
 const RunType& dem_run_type() {
   static const RunType type{
-      "dem", "particles with DEM contacts and walls in an analytic flow (thesis App. A)",
-      compose, key_groups};
+      "dem", "particles with DEM contacts and walls in an analytic flow (thesis App. A)", compose,
+      key_groups};
   return type;
 }
 

@@ -11,12 +11,12 @@
 #include "coupling/mesh_boundaries.hpp"
 #include "coupling/mesh_flow.hpp"
 #include "coupling/particle_tracker.hpp"
+#include "io/run_keys.hpp"
+#include "sim/case_schema.hpp"
 #include "sim/cases/mesh_flow_case.hpp"
 #include "sim/cases/particle_case.hpp"
 #include "sim/cases/time_case.hpp"
 #include "sim/cases/tracking_case.hpp"
-#include "io/run_keys.hpp"
-#include "sim/case_schema.hpp"
 #include "sim/outputs/dem_records.hpp"
 #include "sim/outputs/tracking_outputs.hpp"
 #include "sim/run_type_registry.hpp"
@@ -41,15 +41,15 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   Simulation& sim = *run;
   const mesh::Mesh& mesh = sim.keep(std::make_unique<mesh::Mesh>(read_tracking_mesh(c)));
   const bool contact_walls = read_contact_walls(c);
-  const auto& boundaries = sim.keep(std::make_unique<coupling::MeshBoundaries>(
-      mesh, read_boundary_roles(c, contact_walls)));
+  const auto& boundaries = sim.keep(
+      std::make_unique<coupling::MeshBoundaries>(mesh, read_boundary_roles(c, contact_walls)));
   auto& flow = sim.keep(std::make_unique<coupling::MeshFlow>(mesh));
   flow.set_steady(read_flow_state(c, mesh, model));
 
   // The DEM contacts (if any) outlive the tracker that uses them.
   std::unique_ptr<DemCase>& dem = sim.keep(std::make_unique<std::unique_ptr<DemCase>>());
-  auto& tracker = sim.keep(
-      std::make_unique<coupling::ParticleTracker>(boundaries, flow, model, dt, start));
+  auto& tracker =
+      sim.keep(std::make_unique<coupling::ParticleTracker>(boundaries, flow, model, dt, start));
   dem = add_tracked_particles(c, tracker, boundaries, model, start, end, dt, contact_walls,
                               "frozen_flow");
   const TrackingOutputSettings outputs = read_tracking_outputs(c);
@@ -67,17 +67,13 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   if (dem) sim.add<DemRecords>(Slot::outputs, context.output_directory, *dem, particles);
   sim.set_summary([&tracker, &particles](const RunReport& r) {
     const double wall = r.loop_seconds;  // the time loop (with its outputs), not the final write
-    return std::vector<std::string>{
-        fmt::format("riley: {}; time loop {:.3g} s wall, {:.3g} particle-steps/s",
-                    fates_summary(tracker.counts()), wall,
-                    wall > 0 ? particles.particle_steps() / wall : 0.0)};
+    return std::vector<std::string>{fmt::format(
+        "riley: {}; time loop {:.3g} s wall, {:.3g} particle-steps/s",
+        fates_summary(tracker.counts()), wall, wall > 0 ? particles.particle_steps() / wall : 0.0)};
   });
   return run;
 }
 
-}  // namespace
-
-namespace {
 std::vector<const core::KeyGroup*> key_groups() {
   return {&fluid_properties_key_group(), &tracking_mesh_key_group(), &analytic_flow_key_group(),
           &recovery_key_group(),         &tracking_key_group(),      &injection_key_group(),

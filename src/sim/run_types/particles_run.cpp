@@ -7,10 +7,10 @@
 #include <cstdio>
 
 #include "core/log.hpp"
+#include "sim/case_schema.hpp"
 #include "sim/cases/particle_case.hpp"
 #include "sim/cases/validity_case.hpp"
 #include "sim/outputs/particle_outputs.hpp"
-#include "sim/case_schema.hpp"
 #include "sim/run_type_registry.hpp"
 #include "sim/stages/particle_stages.hpp"
 
@@ -57,9 +57,6 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   return run;
 }
 
-}  // namespace
-
-namespace {
 std::vector<const core::KeyGroup*> key_groups() {
   return {&fluid_properties_key_group(), &analytic_flow_key_group(), &particle_key_group(),
           &forces_key_group(),           &history_key_group(),       &particle_output_key_group(),
@@ -68,9 +65,8 @@ std::vector<const core::KeyGroup*> key_groups() {
 }  // namespace
 
 const RunType& particles_run_type() {
-  static const RunType type{"particles",
-                            "Maxey–Riley particles in an analytic flow (thesis Ch. 3)", compose,
-                            key_groups};
+  static const RunType type{"particles", "Maxey–Riley particles in an analytic flow (thesis Ch. 3)",
+                            compose, key_groups};
   return type;
 }
 

@@ -14,8 +14,7 @@ struct HaiderLevenspielDrag {
       "6880.95/Re_d)",
       2.6e5};
   static double correction(double re_d, const ParticleShape&) {
-    return 1.0 + 0.1806 * std::pow(re_d, 0.6459) +
-           0.4251 * re_d * re_d / (24.0 * (re_d + 6880.95));
+    return 1.0 + 0.1806 * std::pow(re_d, 0.6459) + 0.4251 * re_d * re_d / (24.0 * (re_d + 6880.95));
   }
 };
 

@@ -19,19 +19,19 @@ namespace riley::particles {
 
 // What a lift law needs at one particle.
 struct LiftInput {
-  Vec3 slip;              // w = u − v (m/s)
-  Vec3 vorticity;         // ω = ∇×u (1/s)
-  Vec3 angular_velocity;  // Ω_p (rad/s); zero when the rotation is not tracked
-  double radius;          // a (m)
-  double fluid_density;   // ρ_f (kg/m³)
+  Vec3 slip;                   // w = u − v (m/s)
+  Vec3 vorticity;              // ω = ∇×u (1/s)
+  Vec3 angular_velocity;       // Ω_p (rad/s); zero when the rotation is not tracked
+  double radius;               // a (m)
+  double fluid_density;        // ρ_f (kg/m³)
   double kinematic_viscosity;  // ν (m²/s)
 };
 
 // What the applicability report (thesis Ch. 2, `riley check`) knows of a law's validity.
 enum class LiftTheory {
-  none,            // no force
-  low_reynolds,    // an asymptotic theory for Re_d ≪ 1 (Saffman; Rubinow & Keller)
-  correlation,     // a fit to finite-Re data (Mei), with its own range
+  none,          // no force
+  low_reynolds,  // an asymptotic theory for Re_d ≪ 1 (Saffman; Rubinow & Keller)
+  correlation,   // a fit to finite-Re data (Mei), with its own range
 };
 
 struct LiftLawInfo {

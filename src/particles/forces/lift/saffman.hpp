@@ -36,8 +36,7 @@ struct SaffmanLift {
       "saffman", "Saffman (1965, 1968) shear lift, Re_d ≪ 1, Re_d ≪ √Re_ω (uses ∇×u)",
       LiftTheory::low_reynolds};
   static Vec3 force(const LiftInput& in) {
-    return saffman_lift(in.slip, in.vorticity, in.radius, in.fluid_density,
-                        in.kinematic_viscosity);
+    return saffman_lift(in.slip, in.vorticity, in.radius, in.fluid_density, in.kinematic_viscosity);
   }
 };
 
