@@ -8,13 +8,15 @@
 namespace riley::recovery {
 namespace {
 
+// In the order of Method and method_names.
 constexpr std::array<MethodInfo, 4> table = {{
-    {Method::standard, "standard",
+    {Method::standard, method_names.name(Method::standard),
      "volume-weighted nodal average of element gradients (lumped L2 projection)"},
-    {Method::l2, "l2", "consistent L2 projection of the element gradients (mass-matrix solve, CG)"},
-    {Method::ppr, "ppr",
+    {Method::l2, method_names.name(Method::l2),
+     "consistent L2 projection of the element gradients (mass-matrix solve, CG)"},
+    {Method::ppr, method_names.name(Method::ppr),
      "Zhang-Naga polynomial preserving recovery: quadratic least-squares fit on node clouds"},
-    {Method::ffc, "ffc",
+    {Method::ffc, method_names.name(Method::ffc),
      "Pouliot et al. edge-based recovery (directional derivatives along edges), stabilized"},
 }};
 
@@ -25,20 +27,11 @@ std::span<const MethodInfo> recovery_methods() {
 }
 
 std::string_view to_string(Method method) {
-  for (const MethodInfo& info : table) {
-    if (info.method == method) return info.name;
-  }
-  return "unknown";
+  return method_names.name(method);
 }
 
 Method parse_method(std::string_view name, std::string_view where) {
-  std::string known;
-  for (const MethodInfo& info : table) {
-    if (info.name == name) return info.method;
-    known += (known.empty() ? "\"" : ", \"") + std::string(info.name) + "\"";
-  }
-  throw core::InputError(std::string(where), "unknown recovery method \"" + std::string(name) +
-                                                 "\" (expected one of " + known + ")");
+  return method_names.from_name(name, where);
 }
 
 }  // namespace riley::recovery

@@ -3,6 +3,8 @@
 #include <span>
 #include <string_view>
 
+#include "core/named_choice.hpp"
+
 namespace riley::recovery {
 
 enum class Method {
@@ -11,6 +13,9 @@ enum class Method {
   ppr,       // Zhang & Naga (2005) polynomial preserving recovery, clouds by Algorithm 4
   ffc        // Pouliot et al. (2013) edge-based recovery, stabilized (Eq. 4.85–4.90)
 };
+
+inline constexpr core::NamedChoices<Method, 4> method_names{"recovery method",
+                                                            {"standard", "l2", "ppr", "ffc"}};
 
 struct MethodInfo {
   Method method;

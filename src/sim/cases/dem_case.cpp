@@ -337,6 +337,11 @@ const core::KeyGroup& dem_flux_key_group() {
   return group;
 }
 
+std::vector<const core::KeyGroup*> dem_key_groups() {
+  return {&dem_key_group(), &dem_materials_key_group(), &dem_walls_key_group(),
+          &dem_flux_key_group()};
+}
+
 std::unique_ptr<DemCase> read_dem_case(io::CaseFile& c, const particles::MreModel& model) {
   if (c.kind("dem") != io::ValueKind::table) return nullptr;
   auto dem = std::make_unique<DemCase>();

@@ -44,6 +44,8 @@ const core::KeyGroup& dem_key_group();
 const core::KeyGroup& dem_materials_key_group();
 const core::KeyGroup& dem_walls_key_group();
 const core::KeyGroup& dem_flux_key_group();
+// All four, for the run types that read [dem].
+std::vector<const core::KeyGroup*> dem_key_groups();
 
 // Reads [dem] for particles of `model`; nullptr when the case has none. Throws
 // core::InputError naming the key.

@@ -158,20 +158,12 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
 std::vector<const core::KeyGroup*> key_groups() {
   static const core::KeyGroup coupled{
       "coupled", "The particle substeps of a coupled run", {substeps_key().spec()}};
-  return {&fem::fluid_key_group(),
-          &fem::fluid_solver_key_group(),
-          &fem::fluid_boundary_key_group(),
-          &fem::fluid_output_key_group(),
-          &coupled,
-          &recovery_key_group(),
-          &tracking_key_group(),
-          &injection_key_group(),
-          &forces_key_group(),
-          &history_key_group(),
-          &dem_key_group(),
-          &dem_materials_key_group(),
-          &dem_walls_key_group(),
-          &dem_flux_key_group()};
+  std::vector<const core::KeyGroup*> groups{
+      &fem::fluid_key_group(), &fem::fluid_solver_key_group(), &fem::fluid_boundary_key_group(),
+      &fem::fluid_output_key_group(), &coupled, &recovery_key_group(), &tracking_key_group(),
+      &injection_key_group(), &forces_key_group(), &history_key_group()};
+  for (const core::KeyGroup* g : dem_key_groups()) groups.push_back(g);
+  return groups;
 }
 }  // namespace
 

@@ -75,10 +75,12 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
 }
 
 std::vector<const core::KeyGroup*> key_groups() {
-  return {&fluid_properties_key_group(), &tracking_mesh_key_group(), &analytic_flow_key_group(),
-          &recovery_key_group(),         &tracking_key_group(),      &injection_key_group(),
-          &forces_key_group(),           &history_key_group(),       &dem_key_group(),
-          &dem_materials_key_group(),    &dem_walls_key_group(),     &dem_flux_key_group()};
+  std::vector<const core::KeyGroup*> groups{
+      &fluid_properties_key_group(), &tracking_mesh_key_group(), &analytic_flow_key_group(),
+      &recovery_key_group(),         &tracking_key_group(),      &injection_key_group(),
+      &forces_key_group(),           &history_key_group()};
+  for (const core::KeyGroup* g : dem_key_groups()) groups.push_back(g);
+  return groups;
 }
 }  // namespace
 
