@@ -580,8 +580,9 @@ void MreIntegrator::run(double end_time, const StepObserver& after_step) {
   const int threads = std::clamp(total_blocks / 4, 1, omp_get_max_threads());
   if (scratch_.size() < static_cast<std::size_t>(threads)) scratch_.resize(threads);
 
-#pragma omp parallel num_threads(threads)
-  {
+  // The steps, run by every thread of the team (the worksharing directives inside are orphaned:
+  // they bind to the team, or to the one thread when there is no team).
+  auto steps = [&] {
     // Each thread makes its own work space on first use (first touch: in its memory).
     std::unique_ptr<Scratch>& own = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
     if (!own) own = std::make_unique<Scratch>();
@@ -655,6 +656,13 @@ void MreIntegrator::run(double end_time, const StepObserver& after_step) {
         }
       }
     }
+  };
+  // One thread (few particles): no parallel region to start every step.
+  if (threads > 1) {
+#pragma omp parallel num_threads(threads)
+    steps();
+  } else {
+    steps();
   }
   if (failure) std::rethrow_exception(failure);
 }

@@ -55,29 +55,28 @@ void Simulation::write_resolved_case(const io::CaseFile& c) const {
 
 int Simulation::run() {
   RunScaffold scaffold(context_, time_line_.start, time_line_.end, !time_line_.steady);
-  core::PhaseTimers& phases = scaffold.phases();
   StepState state;
   state.time = time_line_.start;
-  auto timed = [&](Stage& stage, void (Stage::*call)(const StepState&)) {
+  // Wall time per stage, summed into the phases at the end.
+  std::vector<double> seconds(stages_.size(), 0.0);
+  auto timed = [&](std::size_t k, void (Stage::*call)(const StepState&)) {
     const core::WallTimer timer;
-    (stage.*call)(state);
-    phases.add(stage.phase(), timer.seconds());
+    (stages_[k].second.get()->*call)(state);
+    seconds[k] += timer.seconds();
   };
 
-  for (auto& [slot, stage] : stages_) timed(*stage, &Stage::start);
+  for (std::size_t k = 0; k < stages_.size(); ++k) timed(k, &Stage::start);
   try {
     for (long n = 1; n <= time_line_.step_count; ++n) {
       state.step = n;
       state.time = time_line_.time_of(n);
       state.last = false;
-      auto stage = stages_.begin();
-      for (; stage != stages_.end() && stage->first < Slot::outputs; ++stage) {
-        timed(*stage->second, &Stage::step);
-      }
+      std::size_t k = 0;
+      for (; k < stages_.size() && stages_[k].first < Slot::outputs; ++k) timed(k, &Stage::step);
       // The step is done: the run ends here if it was the last or a signal came.
       state.interrupted = scaffold.interrupted();
       state.last = n == time_line_.step_count || state.interrupted;
-      for (; stage != stages_.end(); ++stage) timed(*stage->second, &Stage::step);
+      for (; k < stages_.size(); ++k) timed(k, &Stage::step);
       scaffold.progress(state.time, n);
       if (state.last) break;
     }
@@ -92,8 +91,11 @@ int Simulation::run() {
   report.steps = state.step;
   report.time = state.time;
   report.loop_seconds = scaffold.wall_seconds();
-  for (auto& [slot, stage] : stages_) timed(*stage, &Stage::finish);
+  for (std::size_t k = 0; k < stages_.size(); ++k) timed(k, &Stage::finish);
   report.total_seconds = scaffold.wall_seconds();
+  core::PhaseTimers& phases = scaffold.phases();
+  for (std::size_t k = 0; k < stages_.size(); ++k)
+    phases.add(stages_[k].second->phase(), seconds[k]);
   report.phases = &phases;
   return scaffold.finish(summary_ ? summary_(report) : std::vector<std::string>{});
 }
