@@ -62,7 +62,8 @@ const BackwardCouplingReport& BackwardCoupling::update(const particles::Particle
                                 fx_,
                                 fy_,
                                 fz_,
-                                host_};
+                                host_,
+                                std::span(particles.drag_rate).first(count)};
   report_ = {};
   report_.projection = projection_.project(view, fields_);
   report_.time = time;

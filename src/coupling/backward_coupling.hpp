@@ -11,6 +11,9 @@
 //   ∂α_f/∂t                     per element, the backward difference of two successive
 //                               projections, (ᾱ_fⁿ − ᾱ_fⁿ⁻¹)/Δt of the element means (the P1
 //                               field's rate averaged over the element; NOTES.md), 0 at the first;
+//   K = Σ_i K^i w_ia            the drag per unit volume and slip (K^i = |F_D|/|u − v|), which
+//                               sets the fluid's stabilization in a dense bed (fem::FluidSolver::
+//                               set_drag_coefficient);
 //   s = −Σ_i F_D^i w_ia         at the nodes (N/m³): the force the particles exert on the fluid,
 //                               minus the drag they receive (Eq. 4.125: f_fp = β (u − v), the
 //                               drag alone; history and lift are left out as the thesis does).
@@ -64,6 +67,9 @@ class BackwardCoupling {
   std::span<const double> element_rate() const { return element_rate_; }      // ∂α_f/∂t (1/s)
   // s^a (N/m³, 3 per node): the force per unit volume the particles exert on the fluid.
   std::span<const double> momentum_source() const { return fields_.force_density; }
+  // K^a (kg/(m³ s)): the particles' drag per unit volume and unit slip (their drag rates K^i =
+  // |F_D|/|u − v| projected), for the fluid's stabilization.
+  std::span<const double> drag_coefficient() const { return fields_.drag_coefficient; }
 
  private:
   const mesh::Mesh& mesh_;

@@ -396,20 +396,22 @@ ProjectionReport ParticleProjection::project(const ProjectedParticles& particles
   const std::size_t node_count = static_cast<std::size_t>(mesh_.node_count());
   const std::size_t count = particles.volume.size();
   const bool with_force = !particles.fx.empty();
+  const bool with_rate = with_force && !particles.drag_rate.empty();
   const bool filter = settings_.method == ProjectionMethod::filter;
-  // Where component c (α_p, then s when forces are projected) of a slot (the node for linear,
-  // its cell-sorted position for the filter) is summed.
-  const std::size_t stride = with_force ? 4 : 1;
+  // Where component c (α_p, then s and K when forces are projected) of a slot (the node for
+  // linear, its cell-sorted position for the filter) is summed.
+  const std::size_t stride = with_force ? kSums : 1;
 
-  const std::size_t sums_size = filter ? 4 * slot_count_ : 4 * node_count;
+  const std::size_t sums_size = filter ? kSums * slot_count_ : kSums * node_count;
   auto at = [&](std::size_t slot, std::size_t c) {
-    return filter ? slot / kLanes * 4 * kLanes + c * kLanes + slot % kLanes : slot * stride + c;
+    return filter ? slot / kLanes * kSums * kLanes + c * kLanes + slot % kLanes
+                  : slot * stride + c;
   };
   const int threads = count < 2048 ? 1 : omp_get_max_threads();
   if (scratch_.size() < static_cast<std::size_t>(threads)) {
     scratch_.resize(static_cast<std::size_t>(threads));
   }
-  const std::size_t fields = with_force ? 7 : 4;
+  const std::size_t fields = with_force ? 8 : 4;
   for (std::size_t c = 0; c < fields; ++c) sorted_[c].resize(count);
   sorted_host_.resize(count);
   particle_key_.resize(count);
@@ -417,8 +419,10 @@ ProjectionReport ParticleProjection::project(const ProjectedParticles& particles
   out.solid_fraction.resize(node_count);
   if (with_force) {
     out.force_density.resize(3 * node_count);
+    out.drag_coefficient.resize(node_count);
   } else {
     out.force_density.clear();
+    out.drag_coefficient.clear();
   }
   const int k = mesh_.nodes_per_element();
   constexpr std::uint32_t skipped = std::numeric_limits<std::uint32_t>::max();
@@ -488,6 +492,7 @@ ProjectionReport ParticleProjection::project(const ProjectedParticles& particles
         sorted_[4][i] = particles.fx[p];
         sorted_[5][i] = particles.fy[p];
         sorted_[6][i] = particles.fz[p];
+        sorted_[7][i] = with_rate ? particles.drag_rate[p] : 0.0;
       }
       sorted_host_[i] = particles.host[p];
     }
@@ -501,12 +506,14 @@ ProjectionReport ParticleProjection::project(const ProjectedParticles& particles
       const double volume = sorted_[3][i];
       ++report.projected;
       report.total_volume += volume;
-      double f[3] = {0, 0, 0};
+      double f[4] = {0, 0, 0, 0};  // F, then K
       if (with_force) {
         f[0] = sorted_[4][i];
         f[1] = sorted_[5][i];
         f[2] = sorted_[6][i];
+        f[3] = sorted_[7][i];
         for (int c = 0; c < 3; ++c) report.total_force[c] += f[c];
+        report.total_drag_rate += f[3];
       }
       if (filter) {
         int images = 0;
@@ -516,7 +523,7 @@ ProjectionReport ParticleProjection::project(const ProjectedParticles& particles
           // w_ia = g_a / normalization; the slots scanned beyond R (or past a row) add 0.
           const double a = volume / normalization;
           const double b0 = f[0] / normalization, b1 = f[1] / normalization,
-                       b2 = f[2] / normalization;
+                       b2 = f[2] / normalization, b3 = f[3] / normalization;
           for (int image = -1; image < images; ++image) {
             const Hits& hits =
                 image < 0 ? scratch.hits : scratch.image_hits[static_cast<std::size_t>(image)];
@@ -526,7 +533,7 @@ ProjectionReport ParticleProjection::project(const ProjectedParticles& particles
               const std::size_t lanes = (e - start + kLanes - 1) / kLanes * kLanes;
               const double* g = hits.g.data() + offset;
               for (std::size_t block = 0; block < lanes; block += kLanes) {
-                double* alpha = sums + 4 * (start + block);
+                double* alpha = sums + kSums * (start + block);
                 const double* gb = g + block;
 #pragma omp simd aligned(alpha : 64)
                 for (std::size_t j = 0; j < kLanes; ++j) alpha[j] += a * gb[j];
@@ -534,11 +541,13 @@ ProjectionReport ParticleProjection::project(const ProjectedParticles& particles
                   double* s0 = alpha + kLanes;
                   double* s1 = alpha + 2 * kLanes;
                   double* s2 = alpha + 3 * kLanes;
-#pragma omp simd aligned(s0, s1, s2 : 64)
+                  double* s3 = alpha + 4 * kLanes;
+#pragma omp simd aligned(s0, s1, s2, s3 : 64)
                   for (std::size_t j = 0; j < kLanes; ++j) {
                     s0[j] += b0 * gb[j];
                     s1[j] += b1 * gb[j];
                     s2[j] += b2 * gb[j];
+                    s3[j] += b3 * gb[j];
                   }
                 }
               }
@@ -583,7 +592,7 @@ ProjectionReport ParticleProjection::project(const ProjectedParticles& particles
         end = std::max(end, slot + 1);
         sums[at(slot, 0)] += volume * w;
         if (with_force) {
-          for (std::size_t c = 0; c < 3; ++c) sums[at(slot, 1 + c)] += f[c] * w;
+          for (std::size_t c = 0; c < 4; ++c) sums[at(slot, 1 + c)] += f[c] * w;
         }
       }
     }
@@ -594,19 +603,19 @@ ProjectionReport ParticleProjection::project(const ProjectedParticles& particles
     // Per slot, thread by thread in order (the same sums for the same thread count); a thread
     // adds only where it added something (elsewhere its sums are 0) and zeroes what it read.
     if (filter) {
-      // By blocks of kLanes slots (4 kLanes values in a row). The slots past the nodes, the
+      // By blocks of kLanes slots (kSums kLanes values in a row). The slots past the nodes, the
       // padding, only ever receive +0.
       const std::size_t blocks = (node_count + kLanes - 1) / kLanes;
 #pragma omp for schedule(static)
       for (std::size_t block = 0; block < blocks; ++block) {
         const std::size_t s0 = block * kLanes;
-        double value[4 * kLanes] = {};
+        double value[kSums * kLanes] = {};
         for (std::size_t u = 0; u < T; ++u) {
           ThreadScratch& other = scratch_[u];
           if (s0 + kLanes <= other.first_slot || s0 >= other.end_slot) continue;
-          double* v = other.sums + 4 * s0;
+          double* v = other.sums + kSums * s0;
 #pragma omp simd
-          for (std::size_t j = 0; j < 4 * kLanes; ++j) {
+          for (std::size_t j = 0; j < kSums * kLanes; ++j) {
             value[j] += v[j];
             v[j] = 0;
           }
@@ -619,13 +628,14 @@ ProjectionReport ParticleProjection::project(const ProjectedParticles& particles
             for (std::size_t c = 0; c < 3; ++c) {
               out.force_density[3 * node + c] = value[(1 + c) * kLanes + j];
             }
+            out.drag_coefficient[node] = value[4 * kLanes + j];
           }
         }
       }
     } else {
 #pragma omp for schedule(static)
       for (std::size_t node = 0; node < node_count; ++node) {
-        double value[4] = {0, 0, 0, 0};
+        double value[kSums] = {};
         for (std::size_t u = 0; u < T; ++u) {
           ThreadScratch& other = scratch_[u];
           if (node < other.first_slot || node >= other.end_slot) continue;
@@ -638,6 +648,7 @@ ProjectionReport ParticleProjection::project(const ProjectedParticles& particles
         out.solid_fraction[node] = value[0];
         if (with_force) {
           for (std::size_t c = 0; c < 3; ++c) out.force_density[3 * node + c] = value[1 + c];
+          out.drag_coefficient[node] = value[4];
         }
       }
     }
@@ -650,6 +661,7 @@ ProjectionReport ParticleProjection::project(const ProjectedParticles& particles
     total.linear_fallbacks += r.linear_fallbacks;
     total.total_volume += r.total_volume;
     for (int c = 0; c < 3; ++c) total.total_force[c] += r.total_force[c];
+    total.total_drag_rate += r.total_drag_rate;
   }
   return total;
 }

@@ -8,7 +8,10 @@
 // m_a = ∫ N^a dΩ = |Ω_a| / (d + 1) (the lumped nodal volume, |Ω_a| the volume of the elements
 // around node a):
 //
-//   α_p^a = Σ_i V_p^i w_ia,    s^a = Σ_i F^i w_ia.
+//   α_p^a = Σ_i V_p^i w_ia,    s^a = Σ_i F^i w_ia,    K^a = Σ_i K^i w_ia,
+//
+// K^i the particle's drag per unit slip, |F_D| = K^i |u − v| (kg/s): K^a is the drag coefficient
+// per unit volume of the fluid's stabilization (fem::FluidSolver::set_drag_coefficient).
 //
 // Then ∫ α_p,h dΩ = Σ_a α_p^a m_a = Σ_i V_p^i exactly (Eq. 4.153), and ∫ s_h dΩ = Σ_i F^i: the
 // fluid receives exactly the force the particles exert on it (Newton's third law on average).
@@ -77,6 +80,7 @@ struct ProjectedParticles {
   std::span<const double> volume;      // V_p (m³)
   std::span<const double> fx, fy, fz;  // force on the fluid (N); empty: volume only
   std::span<const mesh::Index> host;   // host element
+  std::span<const double> drag_rate;   // K (kg/s), with the force; empty: none
 };
 
 struct ProjectionReport {
@@ -84,12 +88,15 @@ struct ProjectionReport {
   std::size_t linear_fallbacks = 0;     // filter: particles with no node within R
   double total_volume = 0;              // Σ V_p of the projected particles (m³)
   std::array<double, 3> total_force{};  // Σ F (N)
+  double total_drag_rate = 0;           // Σ K (kg/s)
 };
 
 // Nodal fields of one projection.
 struct NodalProjection {
   std::vector<double> solid_fraction;  // α_p^a (1 per node)
   std::vector<double> force_density;   // s^a (N/m³, 3 per node; empty when no force projected)
+  std::vector<double> drag_coefficient;  // K^a (kg/(m³ s), 1 per node; with the force; 0
+                                         // without drag rates)
 };
 
 class ParticleProjection {
@@ -138,9 +145,9 @@ class ParticleProjection {
     std::vector<std::size_t> row_cell;
     std::vector<int> low, high;
   };
-  // What one thread of project() keeps between calls. `sums` is α_p, then s (3) when forces
-  // are projected, per slot: filter, by blocks of kLanes slots as slot_data_ (α_p of the
-  // block's slots, then s_x, s_y, s_z); linear, 1 or 4 per node (the slot is the node). It
+  // What one thread of project() keeps between calls. `sums` is α_p, then s (3) and K when
+  // forces are projected, per slot: filter, by blocks of kLanes slots (α_p of the block's
+  // slots, then s_x, s_y, s_z, K); linear, 1 or kSums per node (the slot is the node). It
   // is all zero outside project(): each call adds into the slots
   // [first_slot, end_slot) only and the reduction zeroes them again. (A cache line of its own:
   // no false sharing between the threads.)
@@ -156,6 +163,7 @@ class ParticleProjection {
     std::size_t key_total = 0;  // particles with this thread's range of keys
   };
   static constexpr std::size_t kLanes = 8;  // the filter's slots are scanned 8 at a time
+  static constexpr std::size_t kSums = 5;   // α_p, s (3), K: the sums per slot
 
   // The host element's clamped, renormalized shape functions at `position` (local order).
   void shape_values(const Vec3& position, mesh::Index host, std::array<double, 4>& N) const;
@@ -202,7 +210,7 @@ class ParticleProjection {
   mutable std::vector<std::uint32_t> particle_key_;  // per particle (skipped: host < 0)
   mutable std::vector<std::uint32_t> order_;         // the particles in order
   // The projected particles in that order: x, y, z, V, and F when projected; host.
-  mutable std::array<std::vector<double>, 7> sorted_;
+  mutable std::array<std::vector<double>, 8> sorted_;
   mutable std::vector<mesh::Index> sorted_host_;
 };
 

@@ -40,6 +40,7 @@ ElementFields<Dim> gather_fields(const FluidSolver::Impl& s, Index e,
       if (oss) f.momentum_projection(i, a) = s.projections[node * B + i];
     }
     f.fluid_fraction(a) = s.fluid_fraction[node];
+    if (!s.reaction.empty()) f.reaction(a) = s.reaction[node];
     if (oss) f.mass_projection(a) = s.projections[node * B + Dim];
   }
   f.fluid_fraction_rate = s.fluid_fraction_rate[e];

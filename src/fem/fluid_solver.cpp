@@ -126,9 +126,17 @@ void FluidSolver::Impl::evaluate_body_force(double t) {
 // divided by α_f ρ_f (Eq. (4.131) with f = g − f_fp/(α_f ρ_f), s = −f_fp). Nodal, so the
 // element loops see one body force and a run without a source pays nothing.
 void FluidSolver::Impl::add_momentum_source() {
-  if (momentum_source.empty()) return;
   const std::size_t nodes = static_cast<std::size_t>(mesh.node_count());
   const double density = settings.rheology.density;
+  if (drag_coefficient.empty()) {
+    reaction.clear();
+  } else {
+    reaction.resize(nodes);
+    for (std::size_t node = 0; node < nodes; ++node) {
+      reaction[node] = drag_coefficient[node] / (fluid_fraction[node] * density);
+    }
+  }
+  if (momentum_source.empty()) return;
   for (std::size_t node = 0; node < nodes; ++node) {
     const double fluid_mass = fluid_fraction[node] * density;  // α_f ρ_f (kg/m³)
     for (int i = 0; i < dim; ++i) {
@@ -335,6 +343,8 @@ void FluidSolver::set_fluid_fraction(std::span<const double> nodal_fraction,
   std::copy(element_rate.begin(), element_rate.end(), s.fluid_fraction_rate.begin());
 }
 
+std::span<const double> FluidSolver::fluid_fraction() const { return impl_->fluid_fraction; }
+
 void FluidSolver::set_momentum_source(std::span<const double> nodal_force_density) {
   Impl& s = *impl_;
   if (nodal_force_density.empty()) {
@@ -346,6 +356,18 @@ void FluidSolver::set_momentum_source(std::span<const double> nodal_force_densit
         "FluidSolver::set_momentum_source: expected dimension() values per node");
   }
   s.momentum_source.assign(nodal_force_density.begin(), nodal_force_density.end());
+}
+
+void FluidSolver::set_drag_coefficient(std::span<const double> nodal_coefficient) {
+  Impl& s = *impl_;
+  if (nodal_coefficient.empty()) {
+    s.drag_coefficient.clear();
+    return;
+  }
+  if (nodal_coefficient.size() != s.fluid_fraction.size()) {
+    throw std::invalid_argument("FluidSolver::set_drag_coefficient: expected one value per node");
+  }
+  s.drag_coefficient.assign(nodal_coefficient.begin(), nodal_coefficient.end());
 }
 
 PicardReport FluidSolver::solve_steady() {

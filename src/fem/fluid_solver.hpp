@@ -63,6 +63,8 @@ class FluidSolver {
   // Fluid fraction α_f at the nodes and ∂α_f/∂t per element (volume-averaged form, §4.8).
   void set_fluid_fraction(std::span<const double> nodal_fraction,
                           std::span<const double> element_rate);
+  // α_f at the nodes (1 unless set).
+  std::span<const double> fluid_fraction() const;
 
   // The force per unit volume the particles exert on the fluid (N/m³) at the nodes, Dim
   // components per node (3 in 3D): it enters the momentum equation as s/(α_f ρ_f) (Eq. 4.127
@@ -75,6 +77,11 @@ class FluidSolver {
   // Bossak terms, drops out of OSS's orthogonal projection Π⊥ (navier_stokes_kernel.hpp). It is
   // kept until replaced, and divided by the α_f set when a solve starts (solve_steady, advance).
   void set_momentum_source(std::span<const double> nodal_force_density);
+  // The drag the particles exert per unit volume and unit slip, K ≥ 0 (kg/(m³ s)), at the nodes:
+  // s ≈ −K (u − v̄). It sets the reaction rate σ = K/(α_f ρ_f) of the stabilization parameter
+  // τ₁ (stabilization.hpp), so that in a dense bed the subscales stay those of a drag-dominated
+  // flow. An empty span removes it. Kept until replaced.
+  void set_drag_coefficient(std::span<const double> nodal_coefficient);
 
   // Steady mode: Picard iterations on the steady equations at the current time.
   PicardReport solve_steady();

@@ -79,6 +79,9 @@ struct FluidSolver::Impl {
   std::vector<double> body_force;  // f(t^{n+1}) per node (dim): g + s/(α_f ρ_f)
   // The particles' force per unit volume s on the fluid (N/m³) per node (dim); empty: none.
   std::vector<double> momentum_source;
+  // The particles' drag per unit volume and slip K (kg/(m³ s)) per node; empty: none. With it,
+  // σ = K/(α_f ρ_f) per node (`reaction`) enters τ₁ (stabilization.hpp).
+  std::vector<double> drag_coefficient, reaction;
   std::vector<double> rhs, residual, reactions, increment;
 
   // Constraints.

@@ -65,6 +65,7 @@ struct ElementFields {
   NodalVectors body_force = NodalVectors::Zero();           // f at t^{n+1} (m/s²)
   NodalScalars fluid_fraction = NodalScalars::Ones();       // α_f
   double fluid_fraction_rate = 0.0;                         // ∂α_f/∂t on the element (1/s)
+  NodalScalars reaction = NodalScalars::Zero();             // σ of τ₁ (stabilization.hpp) (1/s)
   NodalVectors momentum_projection = NodalVectors::Zero();  // π_mom (OSS)
   NodalScalars mass_projection = NodalScalars::Zero();      // π_mass, with ∂α_f/∂t (OSS)
   double viscosity = 0.0;  // ν (effective, element constant) (m²/s)
@@ -144,7 +145,7 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
     const double w = rule[q].weight * V;
     const Vec a_q = fields.convection * N;
     const double alpha_q = fields.fluid_fraction.dot(N.transpose());
-    const double t1 = tau1(nu, a_q.norm(), h, settings.constants);
+    const double t1 = tau1(nu, a_q.norm(), h, settings.constants, fields.reaction.dot(N.transpose()));
     const double t2 = tau2(t1, h, settings.constants);
     const double t1s = dynamic ? tau1_dynamic(t1, settings.time_step) : t1;
     const Nodal conv = a_q.transpose() * G;  // a·∇N^a at the point
@@ -250,7 +251,8 @@ Eigen::Matrix<double, Dim, 1> updated_subscale(const ElementGeometry<Dim>& geome
   Eigen::Matrix<double, n, 1> N;
   for (int a = 0; a < n; ++a) N(a) = point.barycentric[a];
   const Eigen::Matrix<double, Dim, 1> a_q = fields.convection * N;
-  const double t1 = tau1(fields.viscosity, a_q.norm(), geometry.size, settings.constants);
+  const double t1 = tau1(fields.viscosity, a_q.norm(), geometry.size, settings.constants,
+                         fields.reaction.dot(N.transpose()));
   const double t1s = tau1_dynamic(t1, settings.time_step);
   const Eigen::Matrix<double, Dim, Dim> grad_u = velocity * geometry.gradients.transpose();
   const Eigen::Matrix<double, Dim, 1> grad_p = geometry.gradients * pressure.transpose();

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <numbers>
@@ -195,6 +196,10 @@ void MreIntegrator::sample_flow(std::size_t first_particle, std::size_t count, d
 // Steps 1–4 of a time step for one block: position, flow, history and velocity at t_{k+1}.
 void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t count, double t_new,
                                    Scratch& w) {
+  if (c.release.fixed) {
+    hold_in_place(c, first, count, t_new, w);
+    return;
+  }
   const ForceModel& forces = model_.forces;
   const FluidProperties& fluid = model_.fluid;
   const std::size_t g = c.first + first;
@@ -253,13 +258,7 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
   sample_flow(g, count, t_new, w);
 
   // 3. History quadrature without the newest point, and the weight of the newest point.
-  double w0 = 0.0;
-  if (c.history) {
-    w0 = c.history->current_weight();
-    c.history->known_part(first, count, w.known[0], w.known[1], w.known[2]);
-  } else {
-    for (auto& k : w.known) std::fill_n(k, count, 0.0);
-  }
+  const double w0 = known_history(c, first, count, w);
 
   // 4. Velocity (Eq. 3.56, semi-implicit: added mass and the newest history point on the left).
   const double sqrt_pi_rho_mu =
@@ -339,11 +338,49 @@ void MreIntegrator::advance_motion(Cohort& c, std::size_t first, std::size_t cou
   if (c.history) c.history->store(first, count, w.slip[0], w.slip[1], w.slip[2]);
 }
 
+// The history quadrature without the newest point into w.known (0 without history), and the
+// weight w_0 of the newest point, which it returns.
+double MreIntegrator::known_history(Cohort& c, std::size_t first, std::size_t count, Scratch& w) {
+  if (!c.history) {
+    for (auto& k : w.known) std::fill_n(k, count, 0.0);
+    return 0.0;
+  }
+  const double w0 = c.history->current_weight();
+  c.history->known_part(first, count, w.known[0], w.known[1], w.known[2]);
+  return w0;
+}
+
+// Steps 2–4 for a block of fixed particles (Release::fixed): r and v stay; the flow at t_{k+1}
+// and the history of the slip ũ − v (I_{k+1} = w_0 (ũ_{k+1} − v) + K_{k+1}) advance as for a
+// moving particle, so that the forces of step 6 are those on a particle at rest in the flow.
+void MreIntegrator::hold_in_place(Cohort& c, std::size_t first, std::size_t count, double t_new,
+                                  Scratch& w) {
+  const std::size_t g = c.first + first;
+  ParticleStore& s = store_;
+  sample_flow(g, count, t_new, w);
+  const double w0 = known_history(c, first, count, w);
+  const bool faxen = model_.forces.faxen;
+  const std::array<const double*, 3> v{s.vx.data() + g, s.vy.data() + g, s.vz.data() + g};
+  const std::array<double*, 3> v_old{s.vx_old.data() + g, s.vy_old.data() + g,
+                                     s.vz_old.data() + g};
+  const std::array<double*, 3> integral{s.ix.data() + g, s.iy.data() + g, s.iz.data() + g};
+  for (int d = 0; d < 3; ++d) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const double a = s.radius[g + i];
+      const double faxen_term = faxen ? faxen_drag_factor * a * a * w.flow.lap[d][i] : 0.0;
+      w.slip[d][i] = w.flow.u[d][i] + faxen_term - v[d][i];
+      integral[d][i] = w0 * w.slip[d][i] + w.known[d][i];
+      v_old[d][i] = v[d][i];
+    }
+  }
+  if (c.history) c.history->store(first, count, w.slip[0], w.slip[1], w.slip[2]);
+}
+
 // Steps 5–6 for one block: rotation, and the forces without history F_NH at t_{k+1} for the next
 // step. The scratch must hold the flow at the block's positions at t_{k+1}.
 void MreIntegrator::update_forces(Cohort& c, std::size_t first, std::size_t count, Scratch& w) {
   const std::size_t g = c.first + first;
-  rotate(g, count, w);
+  if (!c.release.fixed) rotate(g, count, w);
   compute_forces(g, count, w);
 }
 
@@ -428,6 +465,7 @@ __attribute__((always_inline)) inline void MreIntegrator::compute_forces(std::si
   // per Faxén choice: no branch in the loop.
   double* drag_x = s.records_drag() ? s.drag_x.data() + g : nullptr;
   double* drag_y = s.records_drag() ? s.drag_y.data() + g : nullptr;
+  double* drag_rate_out = s.records_drag() ? s.drag_rate.data() + g : nullptr;
   double* drag_z = s.records_drag() ? s.drag_z.data() + g : nullptr;
   auto force_loop = [&](auto drag_law, auto with_laplacian, auto record_drag) {
     constexpr bool laplacian = decltype(with_laplacian)::value;
@@ -452,6 +490,7 @@ __attribute__((always_inline)) inline void MreIntegrator::compute_forces(std::si
         drag_x[i] = drag * slip[0];
         drag_y[i] = drag * slip[1];
         drag_z[i] = drag * slip[2];
+        drag_rate_out[i] = drag;
       }
       for (int d = 0; d < 3; ++d) {
         const double acceleration = b.du_dt[d][i];

@@ -41,6 +41,10 @@ struct Release {
   std::vector<double> radii;  // per particle (a size distribution); empty: all `radius`
   double density = 2500;      // ρ_p (kg/m³)
   double time = 0;            // release time (s), rounded to the time step
+  // Held in place (a fixed packed bed): position, velocity and spin stay those of the release
+  // (give them zero), while the flow is sampled and the forces computed at every step, so that
+  // the drag recorded for two-way coupling is that of a particle at rest in the flow.
+  bool fixed = false;
 };
 
 // Forces and torques on the particles that do not come from the fluid: contacts, walls (DEM).
@@ -116,6 +120,9 @@ class MreIntegrator {
   struct Scratch;
   void advance_motion(Cohort& cohort, std::size_t first, std::size_t count, double t_new,
                       Scratch& scratch);
+  double known_history(Cohort& cohort, std::size_t first, std::size_t count, Scratch& scratch);
+  void hold_in_place(Cohort& cohort, std::size_t first, std::size_t count, double t_new,
+                     Scratch& scratch);
   void update_forces(Cohort& cohort, std::size_t first, std::size_t count, Scratch& scratch);
   void rotate(std::size_t first_particle, std::size_t count, const Scratch& scratch);
   void compute_forces(std::size_t first_particle, std::size_t count, const Scratch& scratch);

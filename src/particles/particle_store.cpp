@@ -16,7 +16,7 @@ void ParticleStore::resize(std::size_t n, bool rotation, bool external_forces,
                                  &ext_ty_old, &ext_tz_old}) {
     v->assign(external_forces ? n : 0, 0.0);
   }
-  for (std::vector<double>* v : {&drag_x, &drag_y, &drag_z}) v->assign(record_drag ? n : 0, 0.0);
+  for (std::vector<double>* v : {&drag_x, &drag_y, &drag_z, &drag_rate}) v->assign(record_drag ? n : 0, 0.0);
   id.assign(n, 0);
   status.assign(n, static_cast<std::uint8_t>(ParticleStatus::active));
   host.assign(n, -1);

@@ -46,6 +46,9 @@ struct ParticleStore {
   // The drag F_D at t_k (N), part of F_NH, recorded for two-way coupling (the fluid receives
   // −F_D: thesis Eq. 4.125); empty unless recorded (MreIntegrator::set_record_drag).
   std::vector<double> drag_x, drag_y, drag_z;
+  // Its rate K = |F_D| / |u − v| (kg/s), recorded with it: the fluid's stabilization in a dense
+  // bed depends on it (coupling/backward_coupling.hpp).
+  std::vector<double> drag_rate;
 
   std::size_t size() const { return x.size(); }
   bool tracks_rotation() const { return !wx.empty(); }

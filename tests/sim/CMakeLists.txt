@@ -13,3 +13,7 @@ target_compile_definitions(test_layering PRIVATE RILEY_TEST_SOURCE_DIR="${CMAKE_
 riley_add_test(test_two_way SOURCES test_two_way.cpp DEPENDS riley_sim riley_mesh
   LABELS verification)
 target_compile_definitions(test_two_way PRIVATE RILEY_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# A fixed particle bed in a column: release files, fixed particles, bed.csv.
+riley_add_test(test_fixed_bed SOURCES test_fixed_bed.cpp DEPENDS riley_sim riley_mesh
+  LABELS verification)
+target_compile_definitions(test_fixed_bed PRIVATE RILEY_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -2,6 +2,7 @@
 // Running a case in-process through the simulation core (sim::run_case, the path `riley run`
 // takes), and reading what it wrote.
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,6 +16,14 @@
 #include "sim/run_case.hpp"
 
 namespace riley::test {
+
+#ifdef RILEY_TEST_SOURCE_DIR
+// The source tree (examples, docs): $RILEY_SOURCE_DIR, or where the test was built from.
+inline std::filesystem::path source_directory() {
+  const char* dir = std::getenv("RILEY_SOURCE_DIR");
+  return dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(RILEY_TEST_SOURCE_DIR);
+}
+#endif
 
 // The scratch directory of this test program (created, kept).
 inline std::filesystem::path sim_directory() {

@@ -32,13 +32,9 @@ using riley::test::numbers;
 using riley::test::read_columns;
 using riley::test::run_in_process;
 using riley::test::sim_scratch;
+using riley::test::source_directory;
 
 namespace {
-
-fs::path source_directory() {
-  const char* dir = std::getenv("RILEY_SOURCE_DIR");
-  return dir != nullptr ? fs::path(dir) : fs::path(RILEY_TEST_SOURCE_DIR);
-}
 
 // The unit cube of examples/recovery/cube.geo with n elements per side (boundaries x_min …).
 fs::path cube_mesh(int n) {

@@ -30,16 +30,12 @@ namespace fs = std::filesystem;
 using riley::test::read_columns;
 using riley::test::run_in_process;
 using riley::test::sim_scratch;
+using riley::test::source_directory;
 
 namespace {
 
 constexpr double kRadius = 0.01, kRhoP = 2000.0, kRhoF = 1000.0, kNu = 0.5, kG = 9.81;
 constexpr double kKappa = 135.0 / 64.0;  // u(0) = κ a F / (6πμ a R) for the bump filter
-
-fs::path source_directory() {
-  const char* dir = std::getenv("RILEY_SOURCE_DIR");
-  return dir != nullptr ? fs::path(dir) : fs::path(RILEY_TEST_SOURCE_DIR);
-}
 
 fs::path box_mesh() {
   const fs::path out = riley::test::sim_directory() / "two_way_box.msh";

@@ -14,6 +14,7 @@
 #include "history/kernel_fit/kernel_table_file.hpp"
 #include "history/kernel_table.hpp"
 #include "history/window_weights.hpp"
+#include "io/csv_table.hpp"
 #include "io/run_keys.hpp"
 #include "particles/drag_time_scale.hpp"
 #include "sim/cases/time_case.hpp"
@@ -111,9 +112,18 @@ const core::NumberKey particle_density_key{"particles.density", core::required,
 const core::NumberKey particle_radius_key{"particles.radius", core::required,
                                           NumberRule::positive(), "m",
                                           "particle radius a, default of every release"};
-const core::VectorListKey positions_key{"particles.release[].positions", NumberRule::any(), "m",
-                                        "[[x, y, z], ...]; give either positions or a lattice",
-                                        "–"};
+const core::VectorListKey positions_key{
+    "particles.release[].positions", NumberRule::any(), "m",
+    "[[x, y, z], ...]; give one of positions, a lattice or a file", "–"};
+const core::FileKey positions_file_key = [] {
+  core::FileKey key{
+      "particles.release[].file",
+      "a CSV file with a header line and columns x, y, z (m; other columns ignored), relative "
+      "to the case file: one particle per row; with a column t (trajectories.csv of a run) the "
+      "rows of the largest t, i.e. the last state of that run"};
+  key.default_text = "–";  // one of positions, lattice and file
+  return key;
+}();
 const core::VectorKey lattice_min_key{"particles.release[].lattice.min", core::required,
                                       NumberRule::any(), "m", "a corner of the lattice's box"};
 const core::VectorKey lattice_max_key{"particles.release[].lattice.max", core::required,
@@ -200,7 +210,7 @@ const core::KeyGroup& particle_key_group() {
       "[particles] and [[particles.release]] (one or more): groups of particles that start "
       "together",
       {particle_density_key.spec(), particle_radius_key.spec(), positions_key.spec(),
-       lattice_min_key.spec(), lattice_max_key.spec(), lattice_counts_key.spec(),
+       positions_file_key.spec(), lattice_min_key.spec(), lattice_max_key.spec(), lattice_counts_key.spec(),
        release_velocity_key.spec(), release_spin_key.spec(), release_radius_key.spec(),
        release_density_key.spec(), release_time_key.spec()}};
   return group;
@@ -216,8 +226,8 @@ const core::KeyGroup& particle_output_key_group() {
 }
 
 std::vector<core::KeySpec> lattice_key_specs() {
-  return {positions_key.spec(), lattice_min_key.spec(), lattice_max_key.spec(),
-          lattice_counts_key.spec()};
+  return {positions_key.spec(), positions_file_key.spec(), lattice_min_key.spec(),
+          lattice_max_key.spec(), lattice_counts_key.spec()};
 }
 
 particles::ForceModel read_forces(io::CaseFile& c) {
@@ -303,20 +313,63 @@ void read_fluid_or_vector(io::CaseFile& c, const core::OtherKey& key, bool& of_f
   }
 }
 
+namespace {
+
+// The positions of a release's `file` (positions_file_key): columns x, y, z; with a column t the
+// rows of its largest value only.
+std::vector<Vec3> file_positions(io::CaseFile& c, std::size_t r) {
+  const core::FileKey key = positions_file_key.at(r);
+  const std::filesystem::path path = c.get(key);
+  constexpr std::size_t kMostRows = 100'000'000;  // the lattice's bound
+  try {
+    const std::vector<std::string> xyz{"x", "y", "z"};
+    const std::vector<std::string> header = io::read_csv_header(path);
+    const bool timed = std::find(header.begin(), header.end(), "t") != header.end();
+    std::vector<std::string> wanted = xyz;
+    if (timed) wanted.emplace_back("t");
+    // A trajectories file holds one row per particle and output step (at most kMostRows rows
+    // in all): read whole, then the rows of the last time are kept.
+    const io::CsvTable table(path, wanted, kMostRows);
+    std::vector<Vec3> positions;
+    const double last =
+        timed && table.rows() > 0
+            ? *std::max_element(table.column(3).begin(), table.column(3).end())
+            : 0.0;
+    for (std::size_t i = 0; i < table.rows(); ++i) {
+      if (timed && table.column(3)[i] != last) continue;
+      positions.emplace_back(table.column(0)[i], table.column(1)[i], table.column(2)[i]);
+    }
+    if (positions.size() > kMostRows) {
+      c.fail(key.key, fmt::format("{}: {} particles is too many", path.string(), positions.size()));
+    }
+    return positions;
+  } catch (const core::InputError& e) {
+    c.fail(key.key, e.what());
+  }
+}
+
+}  // namespace
+
 std::vector<Vec3> release_positions(io::CaseFile& c, std::size_t r) {
   const bool has_positions = c.has(positions_key.at(r).key);
-  if (has_positions == c.has(fmt::format("particles.release[{}].lattice", r))) {
+  const bool has_lattice = c.has(fmt::format("particles.release[{}].lattice", r));
+  const bool has_file = c.has(positions_file_key.at(r).key);
+  if (int(has_positions) + int(has_lattice) + int(has_file) != 1) {
     c.fail(fmt::format("particles.release[{}]", r),
-           "give either `positions = [[x, y, z], ...]` or a `lattice` (not both)");
+           "give one of `positions = [[x, y, z], ...]`, a `lattice` or a `file` (exactly one)");
   }
-  std::vector<Vec3> positions = has_positions ? c.get(positions_key.at(r)) : lattice_points(c, r);
-  if (positions.empty()) c.fail(positions_key.at(r).key, "no positions");
+  std::vector<Vec3> positions = has_positions ? c.get(positions_key.at(r))
+                                : has_lattice ? lattice_points(c, r)
+                                              : file_positions(c, r);
+  if (positions.empty()) c.fail(release_positions_key(c, r), "no positions");
   return positions;
 }
 
 std::string release_positions_key(const io::CaseFile& c, std::size_t r) {
   const std::string positions = positions_key.at(r).key;
-  return c.has(positions) ? positions : fmt::format("particles.release[{}].lattice", r);
+  if (c.has(positions)) return positions;
+  const std::string file = positions_file_key.at(r).key;
+  return c.has(file) ? file : fmt::format("particles.release[{}].lattice", r);
 }
 
 std::vector<Vec3> lattice_points(io::CaseFile& c, std::size_t release) {

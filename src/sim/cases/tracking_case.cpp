@@ -70,6 +70,13 @@ const core::NumberKey tracked_density_key{"particles.release[].density", core::r
 const core::NumberKey tracked_time_key{"particles.release[].time",
                                        core::computed_default("time.start"), NumberRule::any(), "s",
                                        "release time"};
+const core::ChoiceKey motion_key{
+    "particles.release[].motion",
+    {"free", "fixed"},
+    "free",
+    "\"free\": the particles move (released with the fluid's velocity); \"fixed\": held at "
+    "rest where they are (a packed bed, a filter), their forces computed every step and, in a "
+    "two-way run, fed back to the fluid"};
 
 // ---- [boundaries], particles.walls, [output] ----------------------------------------------------
 const core::ChoiceKey role_key{
@@ -143,6 +150,13 @@ std::vector<particles::Release> read_point_releases(io::CaseFile& c, double star
     release.radius = c.get(tracked_radius_key.at(r));
     release.density = c.get(tracked_density_key.at(r));
     release.time = c.get(tracked_time_key.at(r), start);
+    if (c.get(motion_key.at(r)) == "fixed") {
+      release.fixed = true;
+      release.velocity_of_fluid = false;
+      release.velocity = Vec3::Zero();
+      release.spin_of_fluid = false;
+      release.angular_velocity = Vec3::Zero();
+    }
     releases.push_back(std::move(release));
   }
   return releases;
@@ -158,6 +172,7 @@ void check_time_step(io::CaseFile& c, const particles::MreModel& model, double t
   particles::ReleaseDragLimit limit;
   limit.time_scale = std::numeric_limits<double>::infinity();
   for (const particles::Release& r : releases) {
+    if (r.fixed) continue;  // its velocity is not integrated
     const particles::ReleaseDragLimit l = particles::release_drag_limit(model, r, flow_speed);
     if (l.time_scale < limit.time_scale) limit = l;
   }
@@ -275,7 +290,7 @@ const core::KeyGroup& tracking_key_group() {
     for (core::KeySpec& k : lattice_key_specs()) g.keys.push_back(std::move(k));
     for (const core::KeySpec& k :
          {tracked_radius_key.spec(), tracked_density_key.spec(), tracked_time_key.spec(),
-          counts_key.spec(), tracked_vtp_key.spec()}) {
+          motion_key.spec(), counts_key.spec(), tracked_vtp_key.spec()}) {
       g.keys.push_back(k);
     }
     return g;

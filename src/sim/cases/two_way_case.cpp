@@ -52,6 +52,16 @@ const core::NumberKey& floor_key() {
   return key;
 }
 
+const core::TextKey& bed_inlet_key() {
+  static const core::TextKey key{
+      "output.bed.inlet", core::computed_default("required in [output.bed]"),
+      "the plane inlet of a column holding a particle bed: bed.csv gets the superficial "
+      "velocity through it, the pressure drop across the bed (between the inlet's section moved "
+      "along its inward normal to the bed's bottom and top, widened by coupling.filter_radius), "
+      "the bed height and its porosity, every output.forces_every steps"};
+  return key;
+}
+
 }  // namespace
 
 std::optional<TwoWaySettings> read_two_way(io::CaseFile& c, long substeps) {
@@ -121,6 +131,21 @@ const core::KeyGroup& two_way_key_group() {
       "[coupling]: one-way or two-way coupling of a coupled run (thesis §4.8)",
       {mode_key().spec(), projection_key().spec(), filter_radius_key().spec(), every_key().spec(),
        floor_key().spec()}};
+  return group;
+}
+
+std::optional<std::string> read_bed_inlet(io::CaseFile& c) {
+  if (!c.has("output.bed")) return std::nullopt;
+  if (!c.has(bed_inlet_key().key)) {
+    c.fail(bed_inlet_key().key, "[output.bed] needs the name of the column's inlet boundary");
+  }
+  return c.get(bed_inlet_key(), "");
+}
+
+const core::KeyGroup& bed_key_group() {
+  static const core::KeyGroup group{
+      "bed", "[output.bed]: bed.csv, a particle bed in a column (fixed bed, fluidization)",
+      {bed_inlet_key().spec()}};
   return group;
 }
 

@@ -36,4 +36,9 @@ void refuse_two_way(io::CaseFile& c, std::string_view run_type);
 
 const core::KeyGroup& two_way_key_group();
 
+// [output.bed] of a coupled run: the name of the column's plane inlet (bed.csv,
+// sim/outputs/bed_records.hpp), or nullopt without the table.
+std::optional<std::string> read_bed_inlet(io::CaseFile& c);
+const core::KeyGroup& bed_key_group();
+
 }  // namespace riley::sim

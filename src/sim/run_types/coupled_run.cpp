@@ -21,6 +21,7 @@
 #include <optional>
 #include <span>
 
+#include "core/error.hpp"
 #include "core/log.hpp"
 #include "coupling/backward_coupling.hpp"
 #include "coupling/mesh_boundaries.hpp"
@@ -33,6 +34,7 @@
 #include "sim/cases/particle_case.hpp"
 #include "sim/cases/tracking_case.hpp"
 #include "sim/cases/two_way_case.hpp"
+#include "sim/outputs/bed_records.hpp"
 #include "sim/outputs/dem_records.hpp"
 #include "sim/outputs/fluid_outputs.hpp"
 #include "sim/outputs/tracking_outputs.hpp"
@@ -134,6 +136,14 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
                               particle_step, contact_walls, "coupled",
                               {"particles.substeps", "raise particles.substeps"});
   const TrackingOutputSettings tracking = read_tracking_outputs(c);
+  std::optional<ColumnSection> column;
+  if (const std::optional<std::string> inlet = read_bed_inlet(c)) {
+    try {
+      column = column_section(mesh, *inlet, "output.bed.inlet");
+    } catch (const core::InputError& e) {
+      c.fail("output.bed.inlet", e.what());
+    }
+  }
   reject_unused_keys(c, coupled_run_type());
   if (two_way) tracker.set_record_drag(true);
   tracker.prepare();
@@ -181,7 +191,15 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   }
   sim.add<TrackingOutputs>(Slot::outputs, context.output_directory, tracking, particles);
   if (dem) sim.add<DemRecords>(Slot::outputs, context.output_directory, *dem, particles);
-  sim.set_summary([&solver, &tracker, &particles, backward_stage](const RunReport& r) {
+  BedRecords* bed = nullptr;
+  if (column) {
+    const bool filter =
+        two_way && two_way->backward.projection.method == coupling::ProjectionMethod::filter;
+    bed = &sim.add<BedRecords>(Slot::outputs, context.output_directory, solver, std::move(*column),
+                               particles, fc.output.forces_every,
+                               filter ? two_way->backward.projection.filter_radius : 0.0);
+  }
+  sim.set_summary([&solver, &tracker, &particles, backward_stage, bed](const RunReport& r) {
     const core::PhaseTimers& phases = *r.phases;
     const double particle_seconds = phases.seconds("particles");
     std::vector<std::string> lines{
@@ -199,6 +217,13 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
           b.updates(), phases.seconds("backward_coupling"), backward_stage->smallest_fraction(),
           backward_stage->most_floored_nodes(), b.settings().fluid_fraction_floor));
     }
+    if (bed) {
+      const BedState& b = bed->last();
+      lines.push_back(fmt::format(
+          "riley: bed: superficial velocity {:.5g} m/s, pressure drop {:.6g} Pa, height {:.5g} "
+          "m, porosity {:.4f} (bed.csv)",
+          b.superficial_velocity, b.pressure_drop, b.bed_height, b.porosity));
+    }
     return lines;
   });
   return run;
@@ -209,7 +234,8 @@ std::vector<const core::KeyGroup*> key_groups() {
       "coupled", "The particle substeps of a coupled run", {substeps_key().spec()}};
   std::vector<const core::KeyGroup*> groups{
       &fem::fluid_key_group(), &fem::fluid_solver_key_group(), &fem::fluid_boundary_key_group(),
-      &fem::fluid_output_key_group(), &coupled, &two_way_key_group(), &recovery_key_group(),
+      &fem::fluid_output_key_group(), &coupled, &two_way_key_group(), &bed_key_group(),
+      &recovery_key_group(),
       &tracking_key_group(),
       &injection_key_group(), &forces_key_group(), &history_key_group()};
   for (const core::KeyGroup* g : dem_key_groups()) groups.push_back(g);

@@ -37,6 +37,7 @@ void BackwardCouplingStage::project(const particles::MreIntegrator& integrator) 
 void BackwardCouplingStage::give_to_fluid() {
   solver_.set_fluid_fraction(coupling_.fluid_fraction(), coupling_.element_rate());
   solver_.set_momentum_source(coupling_.momentum_source());
+  solver_.set_drag_coefficient(coupling_.drag_coefficient());
 }
 
 void BackwardCouplingStage::start(const StepState&) {
