@@ -120,28 +120,35 @@ void FluidSolver::Impl::evaluate_body_force(double t) {
     }
   }
   add_momentum_source();
+  update_reaction();
 }
 
 // f^a += s^a/(α_f^a ρ_f): the particles' force per unit mass of fluid, thesis Eq. (4.127)
 // divided by α_f ρ_f (Eq. (4.131) with f = g − f_fp/(α_f ρ_f), s = −f_fp). Nodal, so the
 // element loops see one body force and a run without a source pays nothing.
 void FluidSolver::Impl::add_momentum_source() {
+  if (momentum_source.empty()) return;
   const std::size_t nodes = static_cast<std::size_t>(mesh.node_count());
   const double density = settings.rheology.density;
-  if (drag_coefficient.empty()) {
-    reaction.clear();
-  } else {
-    reaction.resize(nodes);
-    for (std::size_t node = 0; node < nodes; ++node) {
-      reaction[node] = drag_coefficient[node] / (fluid_fraction[node] * density);
-    }
-  }
-  if (momentum_source.empty()) return;
   for (std::size_t node = 0; node < nodes; ++node) {
     const double fluid_mass = fluid_fraction[node] * density;  // α_f ρ_f (kg/m³)
     for (int i = 0; i < dim; ++i) {
       body_force[node * dim + i] += momentum_source[node * dim + i] / fluid_mass;
     }
+  }
+}
+
+// σ^a = K^a/(α_f^a ρ_f), the reaction rate of τ₁ (stabilization.hpp), from the particles' drag
+// coefficient and the α_f of this solve; none without a drag coefficient.
+void FluidSolver::Impl::update_reaction() {
+  if (drag_coefficient.empty()) {
+    reaction.clear();
+    return;
+  }
+  const double density = settings.rheology.density;
+  reaction.resize(drag_coefficient.size());
+  for (std::size_t node = 0; node < reaction.size(); ++node) {
+    reaction[node] = drag_coefficient[node] / (fluid_fraction[node] * density);
   }
 }
 

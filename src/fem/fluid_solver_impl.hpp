@@ -118,6 +118,8 @@ struct FluidSolver::Impl {
   // f^a = g(x_a, t) + s^a/(α_f^a ρ_f) into `body_force`.
   void evaluate_body_force(double t);
   void add_momentum_source();
+  // σ = K/(α_f ρ_f) per node into `reaction` (empty without a drag coefficient).
+  void update_reaction();
   PicardReport picard(const BossakCoefficients& coefficients, bool steady, double t);
   double free_residual_norm() const;
 };
