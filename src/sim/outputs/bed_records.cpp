@@ -12,11 +12,10 @@
 
 namespace riley::sim {
 
-ColumnSection column_section(const mesh::Mesh& mesh, const std::string& inlet,
-                             const std::string& key) {
+ColumnSection column_section(const mesh::Mesh& mesh, const std::string& inlet) {
   const mesh::NamedGroup* group = mesh.find_boundary(inlet);
   if (group == nullptr || group->members.empty()) {
-    throw core::InputError(key, fmt::format("the mesh has no boundary \"{}\"", inlet));
+    throw core::InputError("", fmt::format("the mesh has no boundary \"{}\"", inlet));
   }
   ColumnSection s;
   Vec3 normal = Vec3::Zero();
@@ -38,7 +37,7 @@ ColumnSection column_section(const mesh::Mesh& mesh, const std::string& inlet,
   for (std::size_t k = 0; k < s.faces.size(); ++k) {
     if (mesh.face_normal(s.faces[k]).dot(-s.axis) < 1 - 1e-9) {
       throw core::InputError(
-          key, fmt::format("the boundary \"{}\" is not plane (its face normals differ): bed.csv "
+          "", fmt::format("the boundary \"{}\" is not plane (its face normals differ): bed.csv "
                            "measures a column from a plane inlet",
                            inlet));
     }
@@ -47,7 +46,7 @@ ColumnSection column_section(const mesh::Mesh& mesh, const std::string& inlet,
     level_max = std::max(level_max, level);
   }
   if (level_max - level_min > 1e-9 * std::sqrt(s.area)) {
-    throw core::InputError(key, fmt::format("the boundary \"{}\" is not plane", inlet));
+    throw core::InputError("", fmt::format("the boundary \"{}\" is not plane", inlet));
   }
   s.level = level_min;
   s.end = -std::numeric_limits<double>::infinity();

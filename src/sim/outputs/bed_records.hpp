@@ -40,7 +40,8 @@ struct BedState {
 };
 
 // The column's cross-section: the faces of a plane inlet boundary (their centroids and areas)
-// and its inward normal. Throws core::InputError at `key` if the boundary is missing or not plane.
+// and its inward normal. Throws core::InputError (without a place: the caller names the key) if
+// the boundary is missing or not plane.
 struct ColumnSection {
   std::vector<Vec3> centroids;
   std::vector<double> areas;
@@ -50,8 +51,7 @@ struct ColumnSection {
   double level = 0;           // the inlet's position along the axis (m)
   double end = 0;             // the mesh's farthest point along the axis (m)
 };
-ColumnSection column_section(const mesh::Mesh& mesh, const std::string& inlet,
-                             const std::string& key);
+ColumnSection column_section(const mesh::Mesh& mesh, const std::string& inlet);
 
 // The bed's state now (the measurement of bed.csv).
 BedState measure_bed(const fem::FluidSolver& solver, const mesh::PointLocator& locator,

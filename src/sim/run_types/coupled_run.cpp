@@ -139,7 +139,7 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   std::optional<ColumnSection> column;
   if (const std::optional<std::string> inlet = read_bed_inlet(c)) {
     try {
-      column = column_section(mesh, *inlet, "output.bed.inlet");
+      column = column_section(mesh, *inlet);
     } catch (const core::InputError& e) {
       c.fail("output.bed.inlet", e.what());
     }
