@@ -1,27 +1,30 @@
 #!/usr/bin/env bash
 # Hindered settling against Richardson–Zaki (examples/hindered_settling): the suspension of the
-# example at four solid fractions (lattices n × n × ⌊0.8 n⌋ of spheres 2 cm / n apart, n = 9, 11,
-# 13, 15: α_p = n³ (4πa³/3) / L³ = 0.048 … 0.221), each run 0.3 s; the settling velocity is
-# the mean vz of the particles in the middle of the suspension (a quarter of its height from its
-# top and bottom, 4 mm from the side walls), against
+# example at six solid fractions (lattices n × n × ⌊0.8 n⌋ of spheres 2 cm / n apart, n = 9, 11,
+# 13, 15, 16, 17: α_p = n³ (4πa³/3) / L³ = 0.048 … 0.322), each run 0.3 s; the settling
+# velocity is the mean vz of the particles in the middle of the suspension (a quarter of its
+# height from its top and bottom, 4 mm from the side walls), against
 #   Di Felice's law solved for the run's α_f:  3πμd (v/α_f) f(α_f, Re_d) = α_f (ρ_p − ρ_f) V g,
 #   Richardson & Zaki:                         v = v_t α_f^4.8 (v_t: Stokes).
-# n = 16 (α_p = 0.268) fails: the fluid's Picard iterations diverge in the first steps (also at
-# a five times smaller fluid step) — docs/verification/coupling.md.
-# Usage: bench/coupling/hindered_settling_study.sh [RILEY] (about 20 s).
+# From n = 16 on, the particle step is halved (particles.substeps = 250): Di Felice's drag at
+# α_f = 0.73 is 2.3 times a lone particle's, and the example's step (τ_p/2) exceeds its
+# response time — the run refuses it (docs/verification/coupling.md).
+# Usage: bench/coupling/hindered_settling_study.sh [RILEY] (about 40 s).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 riley="${1:-$root/build/bin/riley}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 "$root/examples/hindered_settling/mesh.sh" -o "$work/cube.msh" > /dev/null
-for n in 9 11 13 15; do
+for n in 9 11 13 15 16 17; do
   m=$(( n * 8 / 10 ))
   top=$(/usr/bin/python3 -c "print(0.02 * $m / $n)")
   sed -e "s|file = \"cube.msh\"|file = \"$work/cube.msh\"|" \
       -e "s|lattice = { .* }|lattice = { min = [0.0, 0.0, 0.0], max = [0.02, 0.02, $top], counts = [$n, $n, $m] }|" \
       "$root/examples/hindered_settling/case.toml" > "$work/case_$n.toml"
-  "$riley" run "$work/case_$n.toml" -o "$work/run_$n" --quiet
+  substeps=125
+  (( n >= 16 )) && substeps=250
+  "$riley" run "$work/case_$n.toml" -o "$work/run_$n" --quiet --set particles.substeps=$substeps
 done
 /usr/bin/python3 - "$work" <<'PY'
 import csv, math, sys, statistics
@@ -42,7 +45,7 @@ def v_di_felice(alpha):
     return lo
 print(f"v_t = {v_t:.5e} m/s")
 print("alpha_p | particles | middle | v_p (m/s) | Di Felice | v_p/DF − 1 | RZ n=4.8 | v_p/RZ − 1 | n measured")
-for n in (9, 11, 13, 15):
+for n in (9, 11, 13, 15, 16, 17):
     rows = list(csv.DictReader(open(f"{work}/run_{n}/particles.csv")))
     z = [float(r["z"]) for r in rows]
     lo, hi = min(z), max(z)

@@ -41,6 +41,9 @@ ElementFields<Dim> gather_fields(const FluidSolver::Impl& s, Index e,
     }
     f.fluid_fraction(a) = s.fluid_fraction[node];
     if (!s.reaction.empty()) f.reaction(a) = s.reaction[node];
+    if (!s.drag_reference.empty()) {
+      for (int i = 0; i < Dim; ++i) f.drag_reference(i, a) = s.drag_reference[node * Dim + i];
+    }
     if (oss) f.mass_projection(a) = s.projections[node * B + Dim];
   }
   f.fluid_fraction_rate = s.fluid_fraction_rate[e];
@@ -67,6 +70,9 @@ KernelSettings kernel_settings(const FluidSolver::Impl& s, const BossakCoefficie
   k.volume_averaged = s.settings.volume_averaged;
   k.mass_factor = steady ? 0.0 : c.mass_factor;
   k.time_step = c.time_step;
+  // The linearized drag σ (u − u*) of a transient step (a steady solve has no step over which
+  // the particles' force would change: it keeps the explicit force).
+  k.implicit_drag = s.implicit_drag && !steady && !s.reaction.empty();
   k.constants = s.settings.constants;
   return k;
 }

@@ -365,8 +365,11 @@ void FluidSolver::set_momentum_source(std::span<const double> nodal_force_densit
   s.momentum_source.assign(nodal_force_density.begin(), nodal_force_density.end());
 }
 
-void FluidSolver::set_drag_coefficient(std::span<const double> nodal_coefficient) {
+void FluidSolver::set_drag_coefficient(std::span<const double> nodal_coefficient,
+                                       DragExchange exchange) {
   Impl& s = *impl_;
+  s.implicit_drag = false;
+  s.drag_reference.clear();
   if (nodal_coefficient.empty()) {
     s.drag_coefficient.clear();
     return;
@@ -375,6 +378,17 @@ void FluidSolver::set_drag_coefficient(std::span<const double> nodal_coefficient
     throw std::invalid_argument("FluidSolver::set_drag_coefficient: expected one value per node");
   }
   s.drag_coefficient.assign(nodal_coefficient.begin(), nodal_coefficient.end());
+  if (exchange == DragExchange::semi_implicit) {
+    // u*: the velocity now, the one the particles' drag was computed with.
+    const std::size_t nodes = s.fluid_fraction.size();
+    s.drag_reference.resize(nodes * s.dim);
+    for (std::size_t node = 0; node < nodes; ++node) {
+      for (int i = 0; i < s.dim; ++i) {
+        s.drag_reference[node * s.dim + i] = s.unknowns[node * s.block + i];
+      }
+    }
+    s.implicit_drag = true;
+  }
 }
 
 PicardReport FluidSolver::solve_steady() {

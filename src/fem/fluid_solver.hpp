@@ -21,6 +21,11 @@
 
 namespace riley::fem {
 
+// How the particles' drag reaches the fluid over a step (FluidSolver::set_drag_coefficient):
+// as the given force (explicit_force), or that force plus its linearized change with the fluid
+// velocity, −K (u − u*) (semi_implicit).
+enum class DragExchange { explicit_force, semi_implicit };
+
 struct PicardReport {
   int iterations = 0;  // linear solves in this step
   bool converged = false;
@@ -80,8 +85,13 @@ class FluidSolver {
   // The drag the particles exert per unit volume and unit slip, K ≥ 0 (kg/(m³ s)), at the nodes:
   // s ≈ −K (u − v̄). It sets the reaction rate σ = K/(α_f ρ_f) of the stabilization parameter
   // τ₁ (stabilization.hpp), so that in a dense bed the subscales stay those of a drag-dominated
-  // flow. An empty span removes it. Kept until replaced.
-  void set_drag_coefficient(std::span<const double> nodal_coefficient);
+  // flow. With DragExchange::semi_implicit, the velocity at the call is taken as the u* the
+  // particles' drag (the momentum source) was computed with, and every transient step until the
+  // next call adds the reaction term σ (u − u*) (navier_stokes_kernel.hpp): the fluid sees
+  // s − K (u − u*) ≈ −K (u − v̄) at its new velocity, which keeps the exchange stable when
+  // σ Δt is not small (a dense bed of a liquid). Steady solves keep the explicit force. An empty
+  // span removes it. Kept until replaced.
+  void set_drag_coefficient(std::span<const double> nodal_coefficient, DragExchange exchange);
 
   // Steady mode: Picard iterations on the steady equations at the current time.
   PicardReport solve_steady();

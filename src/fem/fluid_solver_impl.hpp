@@ -82,6 +82,10 @@ struct FluidSolver::Impl {
   // The particles' drag per unit volume and slip K (kg/(m³ s)) per node; empty: none. With it,
   // σ = K/(α_f ρ_f) per node (`reaction`) enters τ₁ (stabilization.hpp).
   std::vector<double> drag_coefficient, reaction;
+  // Semi-implicit drag exchange (DragExchange::semi_implicit): the velocity u* the particles'
+  // drag was computed with (dim per node), and the reaction term σ (u − u*) in transient steps.
+  std::vector<double> drag_reference;
+  bool implicit_drag = false;
   std::vector<double> rhs, residual, reactions, increment;
 
   // Constraints.

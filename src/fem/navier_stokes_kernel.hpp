@@ -37,6 +37,16 @@
 // Euler for the subscale; the same R_u as in the τ₁ terms and in updated_subscale), it is
 //   (∂ũ/∂t, v) = (τ₁,t/Δt) (R_u, v) − (τ₁,t/(τ₁ Δt)) (ũⁿ, v),
 // treated implicitly (derived here; for OSS it vanishes because ũ ⊥ the FE space).
+//
+// Semi-implicit drag exchange (two-way coupling, `implicit_drag`): the particles' force
+// s ≈ −K (u − v̄) enters f explicitly, computed with the velocity u* the particles saw (the
+// `drag_reference`); the change of that force over the step is linearized, a reaction term
+//   (σ (u − u*), v),   σ = K/(α_f ρ_f) (the `reaction` of τ₁),
+// so that f − σ (u − u*) ≈ g − K (u − v̄)/(α_f ρ_f) at the new velocity. For ASGS it is part of
+// the strong operator as well, r_u(U) += σ u and ρ_u += σ u* (Codina 2001's reaction term; also
+// in R_u of the dynamic subscales and updated_subscale). For OSS it enters the Galerkin part
+// only: σ u is not a P1 field, and Π⊥ of σ (u − u*) is of the size of the projection error of
+// a term that vanishes in a steady state; τ₁ has σ all the same.
 #include <Eigen/Core>
 
 #include <span>
@@ -66,6 +76,7 @@ struct ElementFields {
   NodalScalars fluid_fraction = NodalScalars::Ones();       // α_f
   double fluid_fraction_rate = 0.0;                         // ∂α_f/∂t on the element (1/s)
   NodalScalars reaction = NodalScalars::Zero();             // σ of τ₁ (stabilization.hpp) (1/s)
+  NodalVectors drag_reference = NodalVectors::Zero();       // u* of the implicit drag (m/s)
   NodalVectors momentum_projection = NodalVectors::Zero();  // π_mom (OSS)
   NodalScalars mass_projection = NodalScalars::Zero();      // π_mass, with ∂α_f/∂t (OSS)
   double viscosity = 0.0;  // ν (effective, element constant) (m²/s)
@@ -82,6 +93,7 @@ struct KernelSettings {
   bool volume_averaged = false;  // adds −(2ν/3)(∇·u, ∇·v) (thesis Eq. 4.142)
   double mass_factor = 0.0;      // m (0: steady)
   double time_step = 0.0;        // Δt (dynamic subscales)
+  bool implicit_drag = false;    // adds (σ (u − u*), v) (semi-implicit drag exchange)
   StabilizationConstants constants{};
 };
 
@@ -127,6 +139,7 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
   Eigen::Matrix<double, n, n> galerkin_conv = Eigen::Matrix<double, n, n>::Zero();  // ∫N^a a·∇N^b
   Eigen::Matrix<double, n, n> stab_vv = Eigen::Matrix<double, n, n>::Zero();  // τ₁ terms, v-v
   Eigen::Matrix<double, n, n> dyn_vv = Eigen::Matrix<double, n, n>::Zero();  // dynamic (∂ũ/∂t, v)
+  Eigen::Matrix<double, n, n> drag_vv = Eigen::Matrix<double, n, n>::Zero();  // ∫ σ N^a N^b
   Nodal tau_conv = Nodal::Zero();                                            // Σ w τ₁ a·∇N^a
   Nodal tau_alpha_op = Nodal::Zero();  // Σ w τ₁ α (m_stab N^b + a·∇N^b)
   Nodal tau2_shape = Nodal::Zero();    // Σ w τ₂ N^b
@@ -145,11 +158,16 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
     const double w = rule[q].weight * V;
     const Vec a_q = fields.convection * N;
     const double alpha_q = fields.fluid_fraction.dot(N.transpose());
-    const double t1 = tau1(nu, a_q.norm(), h, settings.constants, fields.reaction.dot(N.transpose()));
+    const double sigma_q = fields.reaction.dot(N.transpose());
+    const double t1 = tau1(nu, a_q.norm(), h, settings.constants, sigma_q);
     const double t2 = tau2(t1, h, settings.constants);
     const double t1s = dynamic ? tau1_dynamic(t1, settings.time_step) : t1;
     const Nodal conv = a_q.transpose() * G;  // a·∇N^a at the point
-    const Vec force_history = fields.body_force * N + fields.history * N;
+    // The implicit drag's σ in the operator and σ u* among the forces (ASGS residual).
+    const double drag_q = settings.implicit_drag ? sigma_q : 0.0;
+    const double drag_stab = asgs ? drag_q : 0.0;
+    const Vec force_history = fields.body_force * N + fields.history * N +
+                              drag_stab * (fields.drag_reference * N);
 
     Vec rho_u;
     double rho_p;
@@ -166,8 +184,9 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
       rho_u += old_subscale / settings.time_step;
     }
 
-    const Nodal op = m_stab * N.transpose() + conv;  // coefficient of u^b in r_u
+    const Nodal op = (m_stab + drag_stab) * N.transpose() + conv;  // coefficient of u^b in r_u
     galerkin_conv.noalias() += w * N * conv;
+    if (drag_q != 0.0) drag_vv.noalias() += (w * drag_q) * N * N.transpose();
     stab_vv.noalias() += (w * t1s) * conv.transpose() * op;
     tau_conv += (w * t1s) * conv;
     tau_alpha_op += (w * t1s * alpha_q) * op;
@@ -179,7 +198,7 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
     rhs_tau2 += w * t2 * rho_p;
     if (dynamic && asgs) {
       const double wk = w * t1s / settings.time_step;
-      dyn_vv.noalias() += wk * N * (m * N.transpose() + conv);
+      dyn_vv.noalias() += wk * N * ((m + drag_stab) * N.transpose() + conv);
       kappa_shape += wk * N.transpose();
       // −κ (f + g + ∇·(2ν∇ˢu)): the same R_u as the stored subscale (updated_subscale).
       rhs_dynamic.noalias() += (-wk * (force_history + fields.viscous_divergence) +
@@ -200,8 +219,8 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
       const double gab = G.col(a).dot(G.col(b));
       // Same-component velocity coupling: mass, convection, viscosity (∇N^a·∇N^b part),
       // τ₁ streamline term, dynamic-subscale term.
-      const double diagonal =
-          m * mass + galerkin_conv(a, b) + nu * V * gab + stab_vv(a, b) - dyn_vv(a, b);
+      const double diagonal = m * mass + galerkin_conv(a, b) + drag_vv(a, b) + nu * V * gab +
+                              stab_vv(a, b) - dyn_vv(a, b);
       for (int i = 0; i < Dim; ++i) {
         double* row = &out.matrix(a * B + i, b * B);
         for (int j = 0; j < Dim; ++j) {
@@ -227,7 +246,8 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
   const Eigen::Matrix<double, Dim, n> fg = fields.body_force + fields.history;
   const Vec fg_sum = fg.rowwise().sum();
   for (int a = 0; a < n; ++a) {
-    const Vec galerkin = mass_scale * (fg_sum + fg.col(a));  // Σ_c M_ac (f + g)_c
+    // Σ_c M_ac (f + g)_c + ∫ σ N^a u* (implicit drag).
+    const Vec galerkin = mass_scale * (fg_sum + fg.col(a)) + fields.drag_reference * drag_vv.col(a);
     for (int i = 0; i < Dim; ++i) {
       out.rhs(a * B + i) =
           galerkin(i) + rhs_tau_conv(i, a) + G(i, a) * rhs_tau2 + rhs_dynamic(i, a);
@@ -238,7 +258,8 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
 
 // The subscale ũⁿ⁺¹ at quadrature point q after a converged step (dynamic subscales):
 //   ASGS: ũ = τ₁,t (f + g − r_u(U) + ũⁿ/Δt),   OSS: ũ = τ₁,t (π_mom − r_u(U) + ũⁿ/Δt),
-// with r_u(U) = [m u] + a·∇u + ∇p, U given as nodal velocities and pressures.
+// with r_u(U) = [m u] + a·∇u + ∇p (+ σ u, and σ u* among the forces, with the implicit drag),
+// U given as nodal velocities and pressures.
 template <int Dim>
 Eigen::Matrix<double, Dim, 1> updated_subscale(const ElementGeometry<Dim>& geometry,
                                                const ElementFields<Dim>& fields,
@@ -251,16 +272,18 @@ Eigen::Matrix<double, Dim, 1> updated_subscale(const ElementGeometry<Dim>& geome
   Eigen::Matrix<double, n, 1> N;
   for (int a = 0; a < n; ++a) N(a) = point.barycentric[a];
   const Eigen::Matrix<double, Dim, 1> a_q = fields.convection * N;
-  const double t1 = tau1(fields.viscosity, a_q.norm(), geometry.size, settings.constants,
-                         fields.reaction.dot(N.transpose()));
+  const double sigma_q = fields.reaction.dot(N.transpose());
+  const double t1 = tau1(fields.viscosity, a_q.norm(), geometry.size, settings.constants, sigma_q);
   const double t1s = tau1_dynamic(t1, settings.time_step);
   const Eigen::Matrix<double, Dim, Dim> grad_u = velocity * geometry.gradients.transpose();
   const Eigen::Matrix<double, Dim, 1> grad_p = geometry.gradients * pressure.transpose();
   Eigen::Matrix<double, Dim, 1> r_u = grad_u * a_q + grad_p;
   Eigen::Matrix<double, Dim, 1> rho_u;
   if (settings.stabilization == Stabilization::asgs) {
-    r_u += settings.mass_factor * (velocity * N);
-    rho_u = fields.body_force * N + fields.history * N + fields.viscous_divergence;
+    const double drag = settings.implicit_drag ? sigma_q : 0.0;
+    r_u += (settings.mass_factor + drag) * (velocity * N);
+    rho_u = fields.body_force * N + fields.history * N + fields.viscous_divergence +
+            drag * (fields.drag_reference * N);
   } else {
     rho_u = fields.momentum_projection * N;
   }

@@ -10,14 +10,16 @@
 namespace riley::particles {
 
 double drag_time_scale(const ForceModel& forces, const FluidProperties& fluid, double radius,
-                       double density, double slip_speed) {
+                       double density, double slip_speed, double fluid_fraction) {
   const DragModel drag{forces.drag, ParticleShape{forces.sphericity, 1.0}};
   const double re = diameter_reynolds_number(radius, slip_speed, fluid.kinematic_viscosity);
   // d(f Re)/dRe by a central difference (one-sided at Re = 0); every law is smooth for Re > 0.
   const double step = 1e-4 * std::max(re, 1.0);
   const double low = std::max(re - step, 0.0), high = re + step;
   const double slope =
-      (drag_correction(drag, high) * high - drag_correction(drag, low) * low) / (high - low);
+      (drag_correction(drag, high, fluid_fraction) * high -
+       drag_correction(drag, low, fluid_fraction) * low) /
+      (high - low);
   // The mass the drag accelerates: m_p, plus m_f/2 with the added mass on the left (Eq. 3.56).
   const double mass_density = density + (forces.added_mass ? 0.5 * fluid.density : 0.0);
   const double stokes_time =
@@ -44,7 +46,7 @@ double expected_slip_speed(const ForceModel& forces, const FluidProperties& flui
 }
 
 ReleaseDragLimit release_drag_limit(const MreModel& model, const Release& release,
-                                    double flow_speed) {
+                                    double flow_speed, double fluid_fraction) {
   const double release_slip =
       release.velocity_of_fluid ? 0.0 : release.velocity.norm() + flow_speed;
   ReleaseDragLimit limit;
@@ -52,7 +54,9 @@ ReleaseDragLimit release_drag_limit(const MreModel& model, const Release& releas
   auto consider = [&](double a) {
     const double w =
         expected_slip_speed(model.forces, model.fluid, a, release.density, release_slip);
-    const double t = drag_time_scale(model.forces, model.fluid, a, release.density, w);
+    // The slip of a lone particle: in a suspension it is smaller, and τ_D no shorter.
+    const double t =
+        drag_time_scale(model.forces, model.fluid, a, release.density, w, fluid_fraction);
     if (t < limit.time_scale) limit = {t, w, a};
   };
   if (release.radii.empty()) {

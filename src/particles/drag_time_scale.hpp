@@ -14,9 +14,12 @@
 
 namespace riley::particles {
 
-// τ_D at slip speed `slip_speed` (m/s) for a particle of radius a (m) and density ρ_p (kg/m³).
+// τ_D at slip speed `slip_speed` (m/s) for a particle of radius a (m) and density ρ_p (kg/m³),
+// at the fluid fraction α_f the dense drag laws read (1: a lone particle). A dense law raises
+// f by its voidage function (Di Felice's α_f^(1−χ), χ ≈ 3.7, is 2.3 at α_f = 0.73): τ_D falls
+// by as much.
 double drag_time_scale(const ForceModel& forces, const FluidProperties& fluid, double radius,
-                       double density, double slip_speed);
+                       double density, double slip_speed, double fluid_fraction = 1.0);
 
 // The largest slip speed a particle is expected to reach (m/s): its slip at release and its
 // terminal settling speed under gravity (buoyancy included when the model has it).
@@ -32,6 +35,6 @@ struct ReleaseDragLimit {
   double radius = 0;      // the radius it was taken at (m)
 };
 ReleaseDragLimit release_drag_limit(const MreModel& model, const Release& release,
-                                    double flow_speed);
+                                    double flow_speed, double fluid_fraction = 1.0);
 
 }  // namespace riley::particles

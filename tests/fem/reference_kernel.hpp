@@ -58,9 +58,14 @@ void reference_navier_stokes_element(const ElementGeometry<Dim>& geometry,
     PointValues<Dim> pv;
     pv.convection = fields.convection * N;
     pv.force_history = fields.body_force * N + fields.history * N;
+    const double sigma = fields.reaction.dot(N.transpose());
+    // The implicit drag σ (u − u*): its σ u* is a force of the ASGS residual.
+    const double drag = settings.implicit_drag ? sigma : 0.0;
+    const Eigen::Matrix<double, Dim, 1> drag_reference = fields.drag_reference * N;
+    if (asgs) pv.force_history += drag * drag_reference;
     pv.fraction = fields.fluid_fraction.dot(N.transpose());
     const double speed = pv.convection.norm();
-    const double t1 = tau1(nu, speed, h, settings.constants);
+    const double t1 = tau1(nu, speed, h, settings.constants, sigma);
     const double t2 = tau2(t1, h, settings.constants);
     const double t1s = settings.dynamic_subscales ? tau1_dynamic(t1, settings.time_step) : t1;
 
@@ -95,15 +100,26 @@ void reference_navier_stokes_element(const ElementGeometry<Dim>& geometry,
               w * N(a) * (pv.fraction * grad(i, b) + N(b) * grad_alpha(i));
         }
       }
-      for (int i = 0; i < Dim; ++i) out.rhs(a * B + i) += w * N(a) * pv.force_history(i);
+      for (int i = 0; i < Dim; ++i) {
+        out.rhs(a * B + i) += w * N(a) * (fields.body_force * N + fields.history * N)(i);
+      }
       out.rhs(a * B + P) -= w * N(a) * dalpha_dt;
+    }
+
+    // Galerkin implicit drag (σ (u − u*), v).
+    for (int a = 0; a < n; ++a) {
+      for (int b = 0; b < n; ++b) {
+        for (int i = 0; i < Dim; ++i) out.matrix(a * B + i, b * B + i) += w * drag * N(a) * N(b);
+      }
+      for (int i = 0; i < Dim; ++i) out.rhs(a * B + i) += w * drag * N(a) * drag_reference(i);
     }
 
     // Stabilization, τ₁ terms: (r_u(U) − ρ_u) against τ₁,(t) (a·∇v + α_f ∇q).
     const double wt1 = w * t1s;
     for (int a = 0; a < n; ++a) {
       for (int b = 0; b < n; ++b) {
-        const double op_b = m_stab * N(b) + conv(b);  // coefficient of u_j^b in (r_u)_j
+        // Coefficient of u_j^b in (r_u)_j (σ: the implicit drag, ASGS).
+        const double op_b = (m_stab + (asgs ? drag : 0.0)) * N(b) + conv(b);
         const double vv = wt1 * conv(a) * op_b;
         const double pp = wt1 * pv.fraction * grad.col(a).dot(grad.col(b));
         for (int i = 0; i < Dim; ++i) {
@@ -137,7 +153,7 @@ void reference_navier_stokes_element(const ElementGeometry<Dim>& geometry,
       const double wk = w * kappa;
       for (int a = 0; a < n; ++a) {
         for (int b = 0; b < n; ++b) {
-          const double vv = wk * N(a) * (m * N(b) + conv(b));
+          const double vv = wk * N(a) * ((m + drag) * N(b) + conv(b));
           for (int i = 0; i < Dim; ++i) {
             out.matrix(a * B + i, b * B + i) -= vv;
             out.matrix(a * B + i, b * B + P) -= wk * N(a) * grad(i, b);

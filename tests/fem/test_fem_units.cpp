@@ -328,6 +328,24 @@ TEST(Kernel, StabilizationVanishesForAnExactLinearSolution) {
   galerkin.mass_factor = 3.0;
   for (int k = 0; k < 4; ++k) f.history.col(k) = 3.0 * u.col(k);
   EXPECT_LT(max_difference(element_residual(stabilized), element_residual(galerkin)), 1e-10);
+  // The implicit drag σ (u − u*) with σ constant and u* linear: f = a·∇u + ∇p + σ (u − u*) is
+  // linear, the ASGS residual (with σ u in r_u, σ u* in ρ_u) is zero again: the stabilized and
+  // the Galerkin element residuals agree.
+  stabilized.mass_factor = galerkin.mass_factor = 0.0;
+  f.history.setZero();
+  stabilized.implicit_drag = galerkin.implicit_drag = true;
+  const double sigma = 5.0;
+  const Mat3 reference_gradient = (Mat3() << 0.5, -1, 2, 0, 1, -0.4, 1.2, 0.3, 0).finished();
+  for (int k = 0; k < 4; ++k) {
+    f.reaction(k) = sigma;
+    f.drag_reference.col(k) = reference_gradient * x[k] + riley::Vec3(0.2, -0.1, 0.3);
+    f.body_force.col(k) = grad_u * a + grad_p + sigma * (u.col(k) - f.drag_reference.col(k));
+  }
+  EXPECT_LT(max_difference(element_residual(stabilized), element_residual(galerkin)), 1e-10);
+  // Sensitivity: with the same f but no reaction term, the residual σ (u − u*) is seen by the
+  // τ terms, and the two differ.
+  stabilized.implicit_drag = galerkin.implicit_drag = false;
+  EXPECT_GT(max_difference(element_residual(stabilized), element_residual(galerkin)), 1e-3);
 }
 
 namespace {
@@ -359,6 +377,9 @@ void compare_with_reference(const fem::KernelSettings& settings, unsigned seed) 
   f.fluid_fraction_rate = 0.3;
   f.viscosity = 0.02;
   f.viscous_divergence.setRandom();
+  // The particles' drag: σ of τ₁ of the size of the other terms of 1/τ₁, u* random.
+  f.reaction = 4.0 * decltype(f.reaction)::Ones() + 3.0 * decltype(f.reaction)::Random();
+  f.drag_reference.setRandom();
   std::vector<double> subscale(fem::degree2_rule<Dim>().size() * Dim);
   for (auto& s : subscale) s = std::rand() / double(RAND_MAX) - 0.5;
   f.old_subscale = subscale;
@@ -385,18 +406,21 @@ TEST(Kernel, MomentFormMatchesTermByTermQuadrature) {
   for (const auto stabilization : {fem::Stabilization::asgs, fem::Stabilization::oss}) {
     for (const bool dynamic : {false, true}) {
       for (const bool averaged : {false, true}) {
-        fem::KernelSettings k;
-        k.stabilization = stabilization;
-        k.dynamic_subscales = dynamic;
-        k.volume_averaged = averaged;
-        k.mass_factor = 12.0;
-        k.time_step = 0.05;
-        compare_with_reference<2>(k, 11);
-        compare_with_reference<3>(k, 12);
-        k.mass_factor = 0.0;  // steady
-        k.dynamic_subscales = false;
-        compare_with_reference<2>(k, 13);
-        compare_with_reference<3>(k, 14);
+        for (const bool implicit_drag : {false, true}) {
+          fem::KernelSettings k;
+          k.stabilization = stabilization;
+          k.dynamic_subscales = dynamic;
+          k.volume_averaged = averaged;
+          k.implicit_drag = implicit_drag;
+          k.mass_factor = 12.0;
+          k.time_step = 0.05;
+          compare_with_reference<2>(k, 11);
+          compare_with_reference<3>(k, 12);
+          k.mass_factor = 0.0;  // steady
+          k.dynamic_subscales = false;
+          compare_with_reference<2>(k, 13);
+          compare_with_reference<3>(k, 14);
+        }
       }
     }
   }

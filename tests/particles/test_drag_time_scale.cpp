@@ -43,6 +43,26 @@ TEST(DragTimeScale, FollowsTheSchillerNaumannSlopeInClosedForm) {
   EXPECT_GT(response_time(a, rho, water), 4e-3);
 }
 
+TEST(DragTimeScale, FallsWithTheVoidageFunctionOfADenseLaw) {
+  // Di Felice (1994) at Re → 0: f = (0.63 √(α_f Re) + 4.8)²/24 · α_f^(1−χ), χ → 3.7, so
+  // d(f Re)/dRe → 0.96 α_f^−2.7 and τ_D(α_f) / τ_D(1) = α_f^2.7 (2.3 times shorter at 0.73).
+  ForceModel forces;
+  forces.drag = DragLaw::of<DenseDragLawEntry<DiFeliceDrag>>();
+  const FluidProperties oil{1000.0, 1e-3};
+  const double a = 5e-4, rho = 2500.0, slip = 1e-9;  // Re_d = 1e-9
+  const double lone = drag_time_scale(forces, oil, a, rho, slip);
+  // The slope's difference quotient spans Re_d up to 1e-4, where 0.63 √Re adds 0.26 %.
+  EXPECT_NEAR(lone, response_time(a, rho, oil) / 0.96, 4e-3 * lone);
+  for (const double alpha : {0.73, 0.5}) {
+    const double ratio = drag_time_scale(forces, oil, a, rho, slip, alpha) / lone;
+    EXPECT_NEAR(ratio, std::pow(alpha, 2.7), 1e-3 * ratio) << alpha;
+  }
+  // A dilute law ignores α_f.
+  forces.drag = DragLaw::of<StokesDrag>();
+  EXPECT_DOUBLE_EQ(drag_time_scale(forces, oil, a, rho, slip, 0.5),
+                   drag_time_scale(forces, oil, a, rho, slip));
+}
+
 TEST(DragTimeScale, ExpectedSlipIsTheLargerOfReleaseSlipAndSettlingSpeed) {
   ForceModel forces;
   forces.drag = DragLaw::of<SchillerNaumannDrag>();

@@ -164,7 +164,8 @@ double di_felice_settling(double alpha, double a, double rho_p, double rho_f, do
   return lo;
 }
 
-TEST(TwoWay, HinderedSettlingFollowsDiFeliceAndRichardsonZaki) {
+// examples/hindered_settling/case.toml on a 12³ gmsh cube of its own (made once).
+std::string hindered_settling_case() {
   const fs::path mesh = riley::test::sim_directory() / "hindered_cube.msh";
   if (!fs::exists(mesh)) {
     riley::mesh::GmshJob job;
@@ -176,6 +177,11 @@ TEST(TwoWay, HinderedSettlingFollowsDiFeliceAndRichardsonZaki) {
   std::ifstream in(source_directory() / "examples" / "hindered_settling" / "case.toml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text.replace(text.find("file = \"cube.msh\""), 17, "file = \"" + mesh.string() + "\"");
+  return text;
+}
+
+TEST(TwoWay, HinderedSettlingFollowsDiFeliceAndRichardsonZaki) {
+  std::string text = hindered_settling_case();
   const fs::path out = sim_scratch("hindered_settling");
   ASSERT_EQ(run_in_process(text, out), 0);
 
@@ -206,14 +212,38 @@ TEST(TwoWay, HinderedSettlingFollowsDiFeliceAndRichardsonZaki) {
               "Richardson–Zaki n = 4.8 %.4e (%+.3f)\n",
               1 - alpha, v, di_felice, v / di_felice - 1, richardson_zaki,
               v / richardson_zaki - 1);
-  // Measured −2.0 % (Di Felice) and +3.1 % (Richardson–Zaki) on this mesh (gmsh meshes of the
-  // same sizes differ: −2.8 % / +2.3 % on the example's; bench/coupling/
-  // hindered_settling_study.sh: −2.3 … +1.6 % and +2.5 … +5.6 % over α_p = 0.05 … 0.22). The criterion is 10 % of Richardson–Zaki; 5 % of the model's own
+  // Measured −1.4 % (Di Felice) and +3.7 % (Richardson–Zaki) on this mesh with the
+  // semi-implicit drag exchange (−2.0 % / +3.1 % explicit; gmsh meshes of the same sizes differ:
+  // bench/coupling/hindered_settling_study.sh on the example's: −5.2 … +1.4 % and +2.3 … +5.5 %
+  // over α_p = 0.05 … 0.32). The criterion is 10 % of Richardson–Zaki; 5 % of the model's own
   // law is the spread of the study. Without the mixture's pressure gradient on the particles
   // (F_U = m_f Du/Dt alone) v would be α_f^−1 = 17 % faster; without the filter's mirror
   // images the walls' density bump drives a circulation (+60 % with slip walls).
   EXPECT_NEAR(v / di_felice, 1.0, 0.05);
   EXPECT_NEAR(v / richardson_zaki, 1.0, 0.10);
+}
+
+// At α_p = 0.268 (a 16³-spacing lattice) Di Felice's drag is 2.3 times a lone particle's, and
+// the example's particle step (8e-5 s) exceeds the drag's response time there (7.2e-5 s): the
+// run refuses it at particles.substeps before its first step (the explicit drag would throw
+// the particles onto the walls within two fluid steps); 250 substeps pass the check.
+TEST(TwoWay, RefusesAParticleStepTheDenseDragMakesUnstable) {
+  std::string text = hindered_settling_case();
+  const std::size_t lattice = text.find("lattice = {");
+  text.replace(lattice, text.find('\n', lattice) - lattice,
+               "lattice = { min = [0.0, 0.0, 0.0], max = [0.02, 0.02, 0.015], counts = [16, 16, "
+               "12] }");
+  std::string message = "(accepted)";
+  try {
+    run_in_process(text, sim_scratch("hindered_refused"), {"time.end=0.01"});
+  } catch (const riley::core::InputError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("particles.substeps"), std::string::npos) << message;
+  EXPECT_NE(message.find("fluid fraction 0.7"), std::string::npos) << message;
+  EXPECT_EQ(run_in_process(text, sim_scratch("hindered_accepted"),
+                           {"time.end=0.01", "particles.substeps=250"}),
+            0);
 }
 
 // Bad input: refused before anything runs, at the key.

@@ -8,6 +8,7 @@
 
 #include "coupling/mesh_walls.hpp"
 #include "particles/drag_time_scale.hpp"
+#include "particles/forces/drag_laws.hpp"
 #include "sim/cases/particle_case.hpp"
 
 namespace riley::sim {
@@ -166,23 +167,31 @@ std::vector<particles::Release> read_point_releases(io::CaseFile& c, double star
 // scale at the largest slip expected (particles/drag_time_scale.hpp: τ_D = τ_p for Stokes drag),
 // checked for every release: its slip at release (|v₀| + U, U the flow's velocity scale, bounds
 // |v₀ − u|; 0 for "fluid") and its settling speed.
+// With α_f < 1 (a dense drag law in a suspension) at the fluid fraction `fluid_fraction`.
 void check_time_step(io::CaseFile& c, const particles::MreModel& model, double time_step,
                      const std::vector<particles::Release>& releases, double flow_speed,
-                     const ParticleStepSource& source) {
+                     const ParticleStepSource& source, double fluid_fraction = 1.0) {
   particles::ReleaseDragLimit limit;
   limit.time_scale = std::numeric_limits<double>::infinity();
   for (const particles::Release& r : releases) {
     if (r.fixed) continue;  // its velocity is not integrated
-    const particles::ReleaseDragLimit l = particles::release_drag_limit(model, r, flow_speed);
+    const particles::ReleaseDragLimit l =
+        particles::release_drag_limit(model, r, flow_speed, fluid_fraction);
     if (l.time_scale < limit.time_scale) limit = l;
   }
   const double tau = limit.time_scale, radius = limit.radius, slip = limit.slip;
   if (time_step > tau) {
+    const std::string where =
+        fluid_fraction < 1
+            ? fmt::format(" at the fluid fraction {:.3g} of the densest part of the initial "
+                          "suspension (the dense drag law raises the drag there)",
+                          fluid_fraction)
+            : "";
     c.fail(source.key,
            fmt::format("the particle time step {} s exceeds the drag's response time {:.4g} s of "
-                       "the particles of radius {} m (slip up to {:.3g} m/s): the explicit drag "
+                       "the particles of radius {} m (slip up to {:.3g} m/s){}: the explicit drag "
                        "is unstable; a particle step < {:.3g} s is needed{}",
-                       time_step, tau, radius, slip, 0.2 * tau,
+                       time_step, tau, radius, slip, where, 0.2 * tau,
                        source.hint.empty() ? "" : " (" + source.hint + ")"));
   }
 }
@@ -205,6 +214,14 @@ void refuse_moving_walls(const io::CaseFile& c, const DemCase& dem, std::string_
 }
 
 }  // namespace
+
+void check_time_step_in_suspension(io::CaseFile& c, const particles::MreModel& model,
+                                   double particle_step, const coupling::ParticleTracker& tracker,
+                                   const ParticleStepSource& step_source, double fluid_fraction) {
+  if (!particles::uses_fluid_fraction(model.forces.drag) || !(fluid_fraction < 1)) return;
+  check_time_step(c, model, particle_step, tracker.releases(), tracker.flow().scales().velocity,
+                  step_source, fluid_fraction);
+}
 
 bool read_contact_walls(io::CaseFile& c) {
   const bool contact = c.get(walls_key) == "contact";

@@ -45,6 +45,14 @@ std::unique_ptr<DemCase> add_tracked_particles(io::CaseFile& c, coupling::Partic
                                                std::string_view run_type,
                                                const ParticleStepSource& step_source = {});
 
+// The explicit-drag limit again, at the fluid fraction α_f a dense drag law reads: a two-way run
+// checks the particle step at the smallest α_f of its first projection (the densest part of
+// the initial bed or suspension), before its first step. Without a dense law it checks nothing
+// new (the lone particle's limit was checked by add_tracked_particles).
+void check_time_step_in_suspension(io::CaseFile& c, const particles::MreModel& model,
+                                   double particle_step, const coupling::ParticleTracker& tracker,
+                                   const ParticleStepSource& step_source, double fluid_fraction);
+
 // output.counts and output.vtp (in particle steps).
 TrackingOutputSettings read_tracking_outputs(io::CaseFile& c);
 

@@ -41,7 +41,9 @@ const core::IntegerKey& every_key() {
       "coupling.back_coupling_every", core::computed_default("particles.substeps"), 1,
       1'000'000, "",
       "N_back: particle substeps between projections (must divide particles.substeps); the "
-      "particles' α_f is updated at each, the fluid receives the one at its own time"};
+      "particles' α_f and the drag density their pressure-gradient force reads are updated at "
+      "each, the fluid receives the one at its own time. A moving dense bed needs N_back "
+      "particle steps well below its response time (examples/ergun/fluidization.toml: 10)"};
   return key;
 }
 const core::NumberKey& floor_key() {
@@ -49,6 +51,16 @@ const core::NumberKey& floor_key() {
       "coupling.fluid_fraction_floor", 0.2, NumberRule::positive(), "",
       "smallest α_f the fluid and the drag laws see, in (0, 1); the nodes below it are counted "
       "in the run's summary"};
+  return key;
+}
+
+const core::ChoiceKey& drag_exchange_key() {
+  static const core::ChoiceKey key{
+      "coupling.drag_exchange", core::names_of(drag_exchanges.names), "semi_implicit",
+      "how the fluid receives the particles' drag over a step: \"semi_implicit\" adds its "
+      "linearized change with the fluid velocity, −K (u − u*) (stable for any K Δt/(α_f ρ_f): "
+      "dense beds of liquid); \"explicit\" the force the particles felt, unchanged (unstable "
+      "when K Δt/(α_f ρ_f) is of order 1)"};
   return key;
 }
 
@@ -83,6 +95,8 @@ std::optional<TwoWaySettings> read_two_way(io::CaseFile& c, long substeps) {
     c.fail(floor_key().key, fmt::format("the fluid fraction floor must be in (0, 1), got {}",
                                         s.backward.fluid_fraction_floor));
   }
+  s.drag_exchange =
+      drag_exchanges.from_name(c.get(drag_exchange_key()), c.where(drag_exchange_key().key));
   s.back_coupling_every = c.get(every_key(), substeps);
   if (substeps % s.back_coupling_every != 0) {
     c.fail(every_key().key,
@@ -130,7 +144,7 @@ const core::KeyGroup& two_way_key_group() {
       "two_way",
       "[coupling]: one-way or two-way coupling of a coupled run (thesis §4.8)",
       {mode_key().spec(), projection_key().spec(), filter_radius_key().spec(), every_key().spec(),
-       floor_key().spec()}};
+       floor_key().spec(), drag_exchange_key().spec()}};
   return group;
 }
 

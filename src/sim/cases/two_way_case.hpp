@@ -7,6 +7,8 @@
 
 #include "coupling/backward_coupling.hpp"
 #include "core/case_keys.hpp"
+#include "core/named_choice.hpp"
+#include "fem/fluid_solver.hpp"
 #include "io/case_file.hpp"
 
 namespace riley::sim {
@@ -15,9 +17,14 @@ enum class CouplingMode { one_way, two_way };
 inline constexpr core::NamedChoices<CouplingMode, 2> coupling_modes{"coupling mode",
                                                                     {"one_way", "two_way"}};
 
+// coupling.drag_exchange, in the order of fem::DragExchange.
+inline constexpr core::NamedChoices<fem::DragExchange, 2> drag_exchanges{
+    "drag exchange", {"explicit", "semi_implicit"}};
+
 struct TwoWaySettings {
   coupling::BackwardCouplingSettings backward;
   long back_coupling_every = 1;  // N_back: particle substeps between projections
+  fem::DragExchange drag_exchange = fem::DragExchange::semi_implicit;
 };
 
 // nullopt for coupling.mode = "one_way". `substeps` is particles.substeps: N_back must divide it

@@ -157,6 +157,12 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
         coupling::largest_diameter_to_element_size(
             mesh, std::span(store.radius).first(released), std::span(store.host).first(released)));
     backward = &sim.keep(std::make_unique<coupling::BackwardCoupling>(mesh, two_way->backward));
+    // The particle step against a dense drag law where the initial particles are densest: the
+    // first projection's smallest α_f (the run's own first projection repeats it, ∂α_f/∂t = 0).
+    const coupling::BackwardCouplingReport& first = backward->update(store, released, fc.start_time);
+    check_time_step_in_suspension(
+        c, model, particle_step, tracker, {"particles.substeps", "raise particles.substeps"},
+        std::max(first.smallest_fraction, two_way->backward.fluid_fraction_floor));
   }
 
   core::info(
@@ -175,7 +181,7 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   if (backward) {
     backward_stage = &sim.add<BackwardCouplingStage>(Slot::backward_coupling, *backward, particles,
                                                      two_way->back_coupling_every, substeps, flow,
-                                                     solver);
+                                                     solver, two_way->drag_exchange);
   }
   sim.write_resolved_case(c);
   auto& fluid_outputs =

@@ -7,13 +7,15 @@ namespace riley::sim {
 BackwardCouplingStage::BackwardCouplingStage(coupling::BackwardCoupling& coupling,
                                              ParticleStage& particles, long back_coupling_every,
                                              long substeps, coupling::MeshFlow& flow,
-                                             fem::FluidSolver& solver)
+                                             fem::FluidSolver& solver,
+                                             fem::DragExchange drag_exchange)
     : coupling_(coupling),
       particles_(particles),
       every_(back_coupling_every),
       substeps_(substeps),
       flow_(flow),
-      solver_(solver) {
+      solver_(solver),
+      drag_exchange_(drag_exchange) {
   // Between the ends of fluid steps: every N_back substeps, for the particles' α_f only
   // (thesis Algorithm 7, mod(n_substep, N_back) = 0; NOTES.md). The last substep of a fluid
   // step is projected by step(), after the particles slot.
@@ -37,7 +39,8 @@ void BackwardCouplingStage::project(const particles::MreIntegrator& integrator) 
 void BackwardCouplingStage::give_to_fluid() {
   solver_.set_fluid_fraction(coupling_.fluid_fraction(), coupling_.element_rate());
   solver_.set_momentum_source(coupling_.momentum_source());
-  solver_.set_drag_coefficient(coupling_.drag_coefficient());
+  // The fluid's velocity now is the one the particles' last drag was computed with (u*).
+  solver_.set_drag_coefficient(coupling_.drag_coefficient(), drag_exchange_);
 }
 
 void BackwardCouplingStage::start(const StepState&) {

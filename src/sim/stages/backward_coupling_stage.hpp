@@ -3,8 +3,9 @@
 // PERFORMBACKWARDCOUPLING): the particles' volume and drag projected onto the mesh
 // (coupling::BackwardCoupling) every N_back particle substeps, and after the last substep of a
 // fluid step given to
-//   the fluid     α_f at the nodes, ∂α_f/∂t per element and the momentum source s (N/m³) for
-//                 its next step (fem::FluidSolver, volume-averaged form, Eqs. 4.131–4.132);
+//   the fluid     α_f at the nodes, ∂α_f/∂t per element, the momentum source s (N/m³) and
+//                 the drag coefficient K for its next step (fem::FluidSolver, volume-averaged
+//                 form, Eqs. 4.131–4.132; K in τ₁ and, semi-implicit, in −K (u − u*));
 //   the particles α_f at the nodes (coupling::MeshFlow), read by the dense drag laws.
 // Projections between the ends of fluid steps (N_back < particles.substeps) update only the
 // particles' α_f; they run inside the particle substeps and count in the particles phase.
@@ -23,7 +24,7 @@ class BackwardCouplingStage final : public Stage {
   // `substeps`, the particle substeps of a fluid step.
   BackwardCouplingStage(coupling::BackwardCoupling& coupling, ParticleStage& particles,
                         long back_coupling_every, long substeps, coupling::MeshFlow& flow,
-                        fem::FluidSolver& solver);
+                        fem::FluidSolver& solver, fem::DragExchange drag_exchange);
   std::string_view phase() const override { return "backward_coupling"; }
   // The initial particles: α_f and the source for the first fluid step (∂α_f/∂t = 0).
   void start(const StepState& state) override;
@@ -44,6 +45,7 @@ class BackwardCouplingStage final : public Stage {
   long every_, substeps_;
   coupling::MeshFlow& flow_;
   fem::FluidSolver& solver_;
+  fem::DragExchange drag_exchange_;
   long substep_ = 0;
   std::size_t most_floored_ = 0;
   double smallest_fraction_ = 1;
