@@ -58,9 +58,9 @@ const core::ChoiceKey& drag_exchange_key() {
   static const core::ChoiceKey key{
       "coupling.drag_exchange", core::names_of(drag_exchanges.names), "semi_implicit",
       "how the fluid receives the particles' drag over a step: \"semi_implicit\" adds its "
-      "linearized change with the fluid velocity, −K (u − u*) (stable for any K Δt/(α_f ρ_f): "
-      "dense beds of liquid); \"explicit\" the force the particles felt, unchanged (unstable "
-      "when K Δt/(α_f ρ_f) is of order 1)"};
+      "linearized change with the fluid velocity, −K (u − u*), u* the velocity the particles "
+      "saw (the fluid's relaxation toward the particles is then backward Euler); \"explicit\" "
+      "the force the particles felt, unchanged"};
   return key;
 }
 
