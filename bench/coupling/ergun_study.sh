@@ -10,7 +10,8 @@
 # middle (Ergun's law is convex in ε); the slab's is the law itself
 # (docs/verification/coupling.md).
 # Usage: bench/coupling/ergun_study.sh [RILEY] [ELEMENT_SIZE]   (default h = 0.004 m: 11k
-# tetrahedra, ~20 s per run, 30 runs; the example's own mesh is 0.0025)
+# tetrahedra, ~20 s per run, 30 runs; the example's own mesh is 0.0025). RE and LAWS narrow
+# the sweep, e.g. RE=20 LAWS=ergun_wen_yu for a mesh study (one run per element size).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 riley="${1:-$root/build/bin/riley}"
@@ -28,8 +29,9 @@ for z in 0.025 0.04; do
     done
   done
 done
-laws="ergun_wen_yu di_felice beetstra tenneti rong tang"
-for re in 1 5 20 100 500; do
+laws="${LAWS:-ergun_wen_yu di_felice beetstra tenneti rong tang}"
+res="${RE:-1 5 20 100 500}"
+for re in $res; do
   u=$(python3 -c "print($re * 1e-6 / 2e-3)")
   # The step: 0.01 s up to Re_p = 20; then a Courant number U Δt / h ≈ 0.3 in the bed (the
   # Picard iterations diverge at Re_p = 500 with 0.01 s), 0.2 s of flow at least.
@@ -43,9 +45,10 @@ for re in 1 5 20 100 500; do
       || { echo "ergun_study: Re_p = $re, $law failed" >&2; touch "$work/run_${re}_$law.failed"; }
   done
 done
-python3 - "$work" "$laws" "$example/packing.csv" <<'PY'
+python3 - "$work" "$laws" "$example/packing.csv" "$res" "$h" <<'PY'
 import csv, math, os, sys
 work, laws, packing = sys.argv[1], sys.argv[2].split(), sys.argv[3]
+res, h = [int(r) for r in sys.argv[4].split()], float(sys.argv[5])
 mu, rho, d, a, W = 1e-3, 1000.0, 2e-3, 1e-3, 0.04
 z_low, z_high = 0.025, 0.04
 # The slab's porosity: the spheres' exact volume between the two planes (spherical caps).
@@ -67,10 +70,10 @@ def slab_gradient(run):
         if float(r["t"]) == t:
             p.setdefault(float(r["z"]), []).append(float(r["p"]))
     return (sum(p[z_low]) / len(p[z_low]) - sum(p[z_high]) / len(p[z_high])) / (z_high - z_low)
-print(f"slab z = {z_low}–{z_high} m: porosity {eps_slab:.4f}")
+print(f"h = {h} m; slab z = {z_low}–{z_high} m: porosity {eps_slab:.4f}")
 print("| Re_p | U (m/s) | ε | H (m) | Ergun Δp (Pa) | " + " | ".join(f"{l} Δp/Ergun" for l in laws) + " | slab gradient / Ergun, ergun_wen_yu |")
 print("|---" * (6 + len(laws)) + "|")
-for re in (1, 5, 20, 100, 500):
+for re in res:
     cells, slab = [], None
     for law in laws:
         if os.path.exists(f"{work}/run_{re}_{law}.failed"):

@@ -14,14 +14,16 @@
 //   K = Σ_i K^i w_ia            the drag per unit volume and slip (K^i = |F_D|/|u − v|), which
 //                               sets the fluid's stabilization in a dense bed (fem::FluidSolver::
 //                               set_drag_coefficient);
-//   s = −Σ_i F_D^i w_ia         at the nodes (N/m³): the force the particles exert on the fluid,
-//                               minus the drag they receive (Eq. 4.125: f_fp = β (u − v), the
-//                               drag alone; history and lift are left out as the thesis does).
+//   s = −Σ_i F^i w_ia           at the nodes (N/m³): the force the particles exert on the fluid,
+//                               minus the force F^i they record (ParticleStore::drag_x..): the
+//                               drag (Eq. 4.125: f_fp = β (u − v); history and lift are left out
+//                               as the thesis does), or the drag and the stress force F_U.
 //
-// The fluid equations that go with this force are "set I" of the CFD-DEM literature
-// (Zhou, Kuang, Chu & Yu 2010, model A): the fluid keeps −α_f ∇p and α_f ρ_f g, and the
-// particles feel the pressure gradient (buoyancy and the undisturbed-flow force F_U) themselves;
-// the fluid receives only the drag. This is the form of thesis Eqs. (4.127)/(4.130).
+// The drag alone goes with "set I" of the CFD-DEM literature (Zhou, Kuang, Chu & Yu 2010,
+// model A): the fluid keeps −α_f ∇p and α_f ρ_f g, and the particles feel the pressure gradient
+// (buoyancy and the undisturbed-flow force F_U) themselves — the form of thesis Eqs.
+// (4.127)/(4.130). The drag and F_U go with "set II" (model B): the fluid feels the whole −∇p
+// (fem::FluidSettings::whole_pressure_gradient; particles::FedBackForce).
 #include <cstddef>
 #include <span>
 #include <vector>

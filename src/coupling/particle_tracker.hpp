@@ -39,7 +39,10 @@ class ParticleTracker {
   // particle pairs on, retired particles are parked outside the mesh (ParticleFates).
   void set_contacts(particles::ExternalForces* contacts, bool particle_pairs);
   // Records each particle's drag at every step, for two-way coupling (before prepare()).
-  void set_record_drag(bool record) { integrator_.set_record_drag(record); }
+  void set_record_drag(bool record,
+                       particles::FedBackForce fed_back = particles::FedBackForce::drag) {
+    integrator_.set_record_drag(record, fed_back);
+  }
   // Conservation check every `steps` steps (default 1: every step).
   void set_conservation_check_every(long steps) { check_every_ = steps; }
 

@@ -68,6 +68,7 @@ KernelSettings kernel_settings(const FluidSolver::Impl& s, const BossakCoefficie
   k.stabilization = s.settings.stabilization;
   k.dynamic_subscales = s.settings.dynamic_subscales && !steady;
   k.volume_averaged = s.settings.volume_averaged;
+  k.whole_pressure_gradient = s.settings.volume_averaged && s.settings.whole_pressure_gradient;
   k.mass_factor = steady ? 0.0 : c.mass_factor;
   k.time_step = c.time_step;
   // The linearized drag σ (u − u*) of a transient step (a steady solve has no step over which
@@ -140,7 +141,7 @@ void compute_viscosities(FluidSolver::Impl& s) {
   }
 }
 
-// π_mom = Π(a·∇u + ∇p), π_mass = Π(α_f ∇·u + u·∇α_f + ∂α_f/∂t): L² projections of the
+// π_mom = Π(a·∇u + π∇p) (π = 1, or 1/α_f with the whole pressure gradient), π_mass = Π(α_f ∇·u + u·∇α_f + ∂α_f/∂t): L² projections of the
 // previous iterate (thesis Eq. (4.47), staggered). The mass residual is that of Eq. (4.132)
 // whole: its source ∂α_f/∂t is constant per element, not a P1 field, and Π⊥ of it is not 0
 // (navier_stokes_kernel.hpp). The loads ∫ N^a r are assembled here.
@@ -149,6 +150,7 @@ void assemble_projection_loads(FluidSolver::Impl& s) {
   constexpr int B = Dim + 1;
   std::fill(s.projection_load.begin(), s.projection_load.end(), 0.0);
   const auto rule = degree2_rule<Dim>();
+  const bool whole_gradient = s.settings.volume_averaged && s.settings.whole_pressure_gradient;
   for_each_owned_element(s, [&](Index e, const OwnedNodes& owned) {
     const auto nodes = s.mesh.element_nodes(e);
     const ElementGeometry<Dim> g = gather_geometry<Dim>(s.mesh, e);
@@ -171,7 +173,9 @@ void assemble_projection_loads(FluidSolver::Impl& s) {
       for (int a = 0; a <= Dim; ++a) N(a) = point.barycentric[a];
       const double w = point.weight * g.volume;
       const Eigen::Matrix<double, Dim, 1> a_q = u * N;
-      const Eigen::Matrix<double, Dim, 1> r_mom = grad_u * a_q + grad_p;
+      // π ∇p: 1/α_f with the whole pressure gradient (set II), as in the kernel's residual.
+      const double pressure_factor = whole_gradient ? 1.0 / alpha.dot(N.transpose()) : 1.0;
+      const Eigen::Matrix<double, Dim, 1> r_mom = grad_u * a_q + pressure_factor * grad_p;
       const double r_mass =
           alpha.dot(N.transpose()) * grad_u.trace() + a_q.dot(grad_alpha) + alpha_rate;
       mom += w * r_mom * N.transpose();

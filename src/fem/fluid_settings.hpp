@@ -65,6 +65,10 @@ struct FluidSettings {
   ViscousResidual viscous_residual = ViscousResidual::projected_stress;
   bool dynamic_subscales = false;
   bool volume_averaged = false;  // thesis §4.8 form (α_f fields)
+  // With volume_averaged: −∇p instead of −α_f ∇p, (1/α_f) ∇p in Eq. (4.131) divided by α_f ρ_f
+  // ("set II" of two-way coupling: the particles' stress force is fed back instead;
+  // navier_stokes_kernel.hpp).
+  bool whole_pressure_gradient = false;
   StabilizationConstants constants{};
 
   bool steady = false;

@@ -75,7 +75,8 @@ class FluidSolver {
   // components per node (3 in 3D): it enters the momentum equation as s/(α_f ρ_f) (Eq. 4.127
   // divided by α_f ρ_f), α_f the nodal fluid fraction. An empty span removes it.
   //
-  // Two-way coupling's s = −f_fp of Eq. (4.127), so that f = g + s/(α_f ρ_f) in Eq. (4.131).
+  // Two-way coupling's s = −f_fp of Eq. (4.127), so that f = g + s/(α_f ρ_f) in Eq. (4.131)
+  // (set I; set II's s also holds the particles' stress force, with whole_pressure_gradient).
   // The nodal values s^a/(α_f^a ρ_f) are added to the nodal body force f^a, which the element
   // kernel interpolates with the P1 shape functions: the source enters every term f enters —
   // the Galerkin (f, v), ρ_u of ASGS and the dynamic subscales — and, being a P1 field like the

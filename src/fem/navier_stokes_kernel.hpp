@@ -47,6 +47,13 @@
 // in R_u of the dynamic subscales and updated_subscale). For OSS it enters the Galerkin part
 // only: σ u is not a P1 field, and Π⊥ of σ (u − u*) is of the size of the projection error of
 // a term that vanishes in a steady state; τ₁ has σ all the same.
+//
+// The whole pressure gradient (`whole_pressure_gradient`, "set II" of two-way coupling): the
+// fluid feels −∇p instead of −α_f ∇p (it receives the particles' stress force back instead), so
+// Eq. (4.131) divided by α_f ρ_f has (1/α_f) ∇p. It is written −(p, ∇·v) + ((1/α_f − 1) ∇p, v):
+// the boundary terms (and the outflow's natural condition) stay those of −(p, ∇·v), the second
+// term vanishes where α_f = 1; the strong residual's ∇p becomes (1/α_f) ∇p, α_f interpolated at
+// the quadrature point (ASGS and OSS, the OSS projection and updated_subscale alike).
 #include <Eigen/Core>
 
 #include <span>
@@ -94,6 +101,7 @@ struct KernelSettings {
   double mass_factor = 0.0;      // m (0: steady)
   double time_step = 0.0;        // Δt (dynamic subscales)
   bool implicit_drag = false;    // adds (σ (u − u*), v) (semi-implicit drag exchange)
+  bool whole_pressure_gradient = false;  // (1/α_f) ∇p in the momentum equation (set II)
   StabilizationConstants constants{};
 };
 
@@ -140,11 +148,12 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
   Eigen::Matrix<double, n, n> stab_vv = Eigen::Matrix<double, n, n>::Zero();  // τ₁ terms, v-v
   Eigen::Matrix<double, n, n> dyn_vv = Eigen::Matrix<double, n, n>::Zero();  // dynamic (∂ũ/∂t, v)
   Eigen::Matrix<double, n, n> drag_vv = Eigen::Matrix<double, n, n>::Zero();  // ∫ σ N^a N^b
-  Nodal tau_conv = Nodal::Zero();                                            // Σ w τ₁ a·∇N^a
+  Nodal tau_conv = Nodal::Zero();  // Σ w τ₁ π a·∇N^a (π: the pressure factor, 1 or 1/α_f)
   Nodal tau_alpha_op = Nodal::Zero();  // Σ w τ₁ α (m_stab N^b + a·∇N^b)
   Nodal tau2_shape = Nodal::Zero();    // Σ w τ₂ N^b
-  Nodal kappa_shape = Nodal::Zero();   // Σ w κ N^a (dynamic)
-  double tau_alpha = 0.0;              // Σ w τ₁ α
+  Nodal kappa_shape = Nodal::Zero();   // Σ w κ π N^a (dynamic)
+  Nodal extra_pressure = Nodal::Zero();  // Σ w (π − 1) N^a (Galerkin, whole pressure gradient)
+  double tau_alpha = 0.0;              // Σ w τ₁ α π
   double tau2_alpha = 0.0;             // Σ w τ₂ α
   Eigen::Matrix<double, Dim, n> rhs_tau_conv = Eigen::Matrix<double, Dim, n>::Zero();
   Vec rhs_tau_alpha = Vec::Zero();  // Σ w τ₁ α ρ_u
@@ -163,6 +172,8 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
     const double t2 = tau2(t1, h, settings.constants);
     const double t1s = dynamic ? tau1_dynamic(t1, settings.time_step) : t1;
     const Nodal conv = a_q.transpose() * G;  // a·∇N^a at the point
+    // π, the factor of ∇p in the momentum equation: 1, or 1/α_f with the whole gradient.
+    const double pressure_factor = settings.whole_pressure_gradient ? 1.0 / alpha_q : 1.0;
     // The implicit drag's σ in the operator and σ u* among the forces (ASGS residual).
     const double drag_q = settings.implicit_drag ? sigma_q : 0.0;
     const double drag_stab = asgs ? drag_q : 0.0;
@@ -188,9 +199,10 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
     galerkin_conv.noalias() += w * N * conv;
     if (drag_q != 0.0) drag_vv.noalias() += (w * drag_q) * N * N.transpose();
     stab_vv.noalias() += (w * t1s) * conv.transpose() * op;
-    tau_conv += (w * t1s) * conv;
+    tau_conv += (w * t1s * pressure_factor) * conv;
+    if (settings.whole_pressure_gradient) extra_pressure += (w * (pressure_factor - 1.0)) * N.transpose();
     tau_alpha_op += (w * t1s * alpha_q) * op;
-    tau_alpha += w * t1s * alpha_q;
+    tau_alpha += w * t1s * alpha_q * pressure_factor;
     tau2_shape += (w * t2) * N.transpose();
     tau2_alpha += w * t2 * alpha_q;
     rhs_tau_conv.noalias() += (w * t1s) * rho_u * conv;
@@ -199,7 +211,7 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
     if (dynamic && asgs) {
       const double wk = w * t1s / settings.time_step;
       dyn_vv.noalias() += wk * N * ((m + drag_stab) * N.transpose() + conv);
-      kappa_shape += wk * N.transpose();
+      kappa_shape += (wk * pressure_factor) * N.transpose();
       // −κ (f + g + ∇·(2ν∇ˢu)): the same R_u as the stored subscale (updated_subscale).
       rhs_dynamic.noalias() += (-wk * (force_history + fields.viscous_divergence) +
                                 (w * t1s / (t1 * settings.time_step)) * old_subscale) *
@@ -230,8 +242,10 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
           if (settings.volume_averaged) v -= (2.0 / 3.0) * nu * V * G(i, a) * G(j, b);
           row[j] = v + (i == j ? diagonal : 0.0);
         }
-        // Pressure: −∫N^b ∂_iN^a + τ₁ (a·∇N^a) ∂_iN^b − dynamic κ N^a ∂_iN^b.
-        row[P] = -mean_scale * G(i, a) + (tau_conv(a) - kappa_shape(a)) * G(i, b);
+        // Pressure: −∫N^b ∂_iN^a + ∫(π − 1) N^a ∂_iN^b + τ₁ π (a·∇N^a) ∂_iN^b − dynamic
+        // κ π N^a ∂_iN^b.
+        row[P] = -mean_scale * G(i, a) +
+                 (extra_pressure(a) + tau_conv(a) - kappa_shape(a)) * G(i, b);
       }
       double* prow = &out.matrix(a * B + P, b * B);
       for (int j = 0; j < Dim; ++j) {
@@ -258,7 +272,7 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
 
 // The subscale ũⁿ⁺¹ at quadrature point q after a converged step (dynamic subscales):
 //   ASGS: ũ = τ₁,t (f + g − r_u(U) + ũⁿ/Δt),   OSS: ũ = τ₁,t (π_mom − r_u(U) + ũⁿ/Δt),
-// with r_u(U) = [m u] + a·∇u + ∇p (+ σ u, and σ u* among the forces, with the implicit drag),
+// with r_u(U) = [m u] + a·∇u + π∇p (+ σ u, and σ u* among the forces, with the implicit drag),
 // U given as nodal velocities and pressures.
 template <int Dim>
 Eigen::Matrix<double, Dim, 1> updated_subscale(const ElementGeometry<Dim>& geometry,
@@ -277,7 +291,9 @@ Eigen::Matrix<double, Dim, 1> updated_subscale(const ElementGeometry<Dim>& geome
   const double t1s = tau1_dynamic(t1, settings.time_step);
   const Eigen::Matrix<double, Dim, Dim> grad_u = velocity * geometry.gradients.transpose();
   const Eigen::Matrix<double, Dim, 1> grad_p = geometry.gradients * pressure.transpose();
-  Eigen::Matrix<double, Dim, 1> r_u = grad_u * a_q + grad_p;
+  const double pressure_factor =
+      settings.whole_pressure_gradient ? 1.0 / fields.fluid_fraction.dot(N.transpose()) : 1.0;
+  Eigen::Matrix<double, Dim, 1> r_u = grad_u * a_q + pressure_factor * grad_p;
   Eigen::Matrix<double, Dim, 1> rho_u;
   if (settings.stabilization == Stabilization::asgs) {
     const double drag = settings.implicit_drag ? sigma_q : 0.0;

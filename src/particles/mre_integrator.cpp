@@ -467,6 +467,8 @@ __attribute__((always_inline)) inline void MreIntegrator::compute_forces(std::si
   double* drag_y = s.records_drag() ? s.drag_y.data() + g : nullptr;
   double* drag_rate_out = s.records_drag() ? s.drag_rate.data() + g : nullptr;
   double* drag_z = s.records_drag() ? s.drag_z.data() + g : nullptr;
+  // Set II: F_U goes back to the fluid too, and is α_f times set I's (see set_record_drag).
+  const double stress_share = fed_back_ == FedBackForce::drag_and_stress ? 1.0 : 0.0;
   auto force_loop = [&](auto drag_law, auto with_laplacian, auto record_drag) {
     constexpr bool laplacian = decltype(with_laplacian)::value;
     constexpr bool dense = decltype(drag_law)::info.uses_fluid_fraction;
@@ -486,26 +488,32 @@ __attribute__((always_inline)) inline void MreIntegrator::compute_forces(std::si
       const double alpha = dense ? b.fraction[i] : 1.0;  // α_f at the particle (dense laws)
       const double drag =
           drag_rate(drag_law, shape, mu, a, diameter_reynolds_number(a, speed, nu), alpha);
-      if constexpr (record) {
-        drag_x[i] = drag * slip[0];
-        drag_y[i] = drag * slip[1];
-        drag_z[i] = drag * slip[2];
-        drag_rate_out[i] = drag;
-      }
+      // Two-way: the share of the fluid's stress divergence −∇p/ρ_f in Du/Dt − s/(α_f ρ_f):
+      // 1 (set I), α_f (set II).
+      const double stress_fraction = record ? 1.0 + stress_share * (b.fraction[i] - 1.0) : 1.0;
+      double fed_back[3];
       for (int d = 0; d < 3; ++d) {
         const double acceleration = b.du_dt[d][i];
-        // Two-way (set I, thesis Eqs. 4.127–4.128): F_U = V_p ∇·σ_f, and the mixture's stress
-        // divergence is ρ_f (Du/Dt − g) − s/α_f (its momentum equation): the pressure gradient
-        // the particles' drag builds up in the fluid pushes on every particle.
+        // Two-way (thesis Eqs. 4.127–4.128): F_U = V_p ∇·σ_f, the fluid's stress divergence
+        // from its momentum equation, without the particles' source: the pressure gradient the
+        // particles' drag builds up in the fluid pushes on every particle.
         const double undisturbed_acceleration =
-            record ? acceleration - b.source_acceleration[d][i] : acceleration;
+            record ? stress_fraction * (acceleration - b.source_acceleration[d][i]) : acceleration;
+        const double stress =
+            undisturbed_flow_force(undisturbed * fluid_mass, undisturbed_acceleration);
         const double added = laplacian
                                  ? added_mass_explicit_force(added_mass * fluid_mass, a,
                                                              acceleration, b.dlap_dt[d][i])
                                  : added_mass_explicit_force(added_mass * fluid_mass, acceleration);
         force[d] = weight_minus_buoyancy(particle_mass, buoyancy * fluid_mass, gravity[d]) +
-                   undisturbed_flow_force(undisturbed * fluid_mass, undisturbed_acceleration) +
-                   added + drag * slip[d];
+                   stress + added + drag * slip[d];
+        fed_back[d] = drag * slip[d] + stress_share * stress;
+      }
+      if constexpr (record) {
+        drag_x[i] = fed_back[0];
+        drag_y[i] = fed_back[1];
+        drag_z[i] = fed_back[2];
+        drag_rate_out[i] = drag;
       }
       fxo[i] = fx[i];
       fyo[i] = fy[i];

@@ -62,6 +62,12 @@ class ExternalForces {
   virtual void compute(ParticleStore& particles, std::size_t count, double t) = 0;
 };
 
+// What a two-way run feeds back to the fluid (MreIntegrator::set_record_drag): the drag alone
+// ("set I" of CFD-DEM, the thesis's Eq. 4.125: the fluid keeps −α_f ∇p), or the drag and the
+// undisturbed-flow force F_U = V_p ∇·σ_f, the fluid's stress on the particle ("set II": the fluid
+// feels the whole −∇p; fem::FluidSettings::whole_pressure_gradient).
+enum class FedBackForce { drag, drag_and_stress };
+
 class MreIntegrator {
  public:
   MreIntegrator(const flows::FlowField& flow, const MreModel& model, double time_step,
@@ -72,11 +78,18 @@ class MreIntegrator {
   void add_release(const Release& release);
   // Adds a contact/wall model (before run()); it must outlive the integrator's runs.
   void set_external_forces(ExternalForces* external) { external_ = external; }
-  // Two-way coupling (before prepare()): records each particle's drag F_D at every step
-  // (ParticleStore::drag_x..: what the fluid receives back), and the undisturbed-flow force
-  // takes the stress divergence of the mixture, m_f (Du/Dt − s/(α_f ρ_f)), with the particles'
-  // source s/(α_f ρ_f) of the flow (FlowBlock::source_acceleration; 0 where it has none).
-  void set_record_drag(bool record) { record_drag_ = record; }
+  // Two-way coupling (before prepare()): records at every step the force the fluid receives back
+  // (ParticleStore::drag_x..: F_D, or F_D + F_U with FedBackForce::drag_and_stress) and the drag
+  // rate, and the undisturbed-flow force takes the fluid's stress divergence from its momentum
+  // equation, with the particles' source s/(α_f ρ_f) of the flow (FlowBlock::
+  // source_acceleration; 0 where it has none):
+  //   set I   F_U = m_f (Du/Dt − s/(α_f ρ_f))        (Eq. 4.131: −∇p/ρ_f = Du/Dt − s/(α_f ρ_f))
+  //   set II  F_U = m_f α_f (Du/Dt − s/(α_f ρ_f))    (−∇p/(α_f ρ_f) = Du/Dt − s/(α_f ρ_f))
+  // (g in the buoyancy; the viscous part of ∇·σ_f vanishes inside P1 elements).
+  void set_record_drag(bool record, FedBackForce fed_back = FedBackForce::drag) {
+    record_drag_ = record;
+    fed_back_ = fed_back;
+  }
 
   // Allocates the particles and releases those due at the start time (called by run() if
   // needed); after it, particles() holds the initial state.
@@ -152,6 +165,7 @@ class MreIntegrator {
   std::size_t retired_ = 0;
   ExternalForces* external_ = nullptr;
   bool record_drag_ = false;
+  FedBackForce fed_back_ = FedBackForce::drag;
   std::vector<BlockRef> blocks_;
   std::size_t blocks_for_active_ = static_cast<std::size_t>(-1);
   std::size_t blocks_for_retired_ = static_cast<std::size_t>(-1);

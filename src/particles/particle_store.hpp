@@ -43,8 +43,9 @@ struct ParticleStore {
   std::vector<double> ext_tx, ext_ty, ext_tz;              // (N m), at t_k
   std::vector<double> ext_tx_old, ext_ty_old, ext_tz_old;  // at t_{k−1} (trapezoidal rotation)
 
-  // The drag F_D at t_k (N), part of F_NH, recorded for two-way coupling (the fluid receives
-  // −F_D: thesis Eq. 4.125); empty unless recorded (MreIntegrator::set_record_drag).
+  // The force fed back to the fluid at t_k (N), recorded for two-way coupling: the drag F_D
+  // (set I: the fluid receives −F_D, thesis Eq. 4.125) or F_D + F_U (set II; MreIntegrator::
+  // FedBackForce); empty unless recorded (MreIntegrator::set_record_drag).
   std::vector<double> drag_x, drag_y, drag_z;
   // Its rate K = |F_D| / |u − v| (kg/s), recorded with it: the fluid's stabilization in a dense
   // bed depends on it (coupling/backward_coupling.hpp).

@@ -106,6 +106,16 @@ void reference_navier_stokes_element(const ElementGeometry<Dim>& geometry,
       out.rhs(a * B + P) -= w * N(a) * dalpha_dt;
     }
 
+    // The whole pressure gradient (set II): ((1/α_f − 1) ∇p, v), and π = 1/α_f on ∇p in r_u.
+    const double pressure_factor = settings.whole_pressure_gradient ? 1.0 / pv.fraction : 1.0;
+    for (int a = 0; a < n; ++a) {
+      for (int b = 0; b < n; ++b) {
+        for (int i = 0; i < Dim; ++i) {
+          out.matrix(a * B + i, b * B + P) += w * (pressure_factor - 1.0) * N(a) * grad(i, b);
+        }
+      }
+    }
+
     // Galerkin implicit drag (σ (u − u*), v).
     for (int a = 0; a < n; ++a) {
       for (int b = 0; b < n; ++b) {
@@ -121,10 +131,10 @@ void reference_navier_stokes_element(const ElementGeometry<Dim>& geometry,
         // Coefficient of u_j^b in (r_u)_j (σ: the implicit drag, ASGS).
         const double op_b = (m_stab + (asgs ? drag : 0.0)) * N(b) + conv(b);
         const double vv = wt1 * conv(a) * op_b;
-        const double pp = wt1 * pv.fraction * grad.col(a).dot(grad.col(b));
+        const double pp = wt1 * pv.fraction * pressure_factor * grad.col(a).dot(grad.col(b));
         for (int i = 0; i < Dim; ++i) {
           out.matrix(a * B + i, b * B + i) += vv;
-          out.matrix(a * B + i, b * B + P) += wt1 * conv(a) * grad(i, b);
+          out.matrix(a * B + i, b * B + P) += wt1 * conv(a) * pressure_factor * grad(i, b);
           out.matrix(a * B + P, b * B + i) += wt1 * pv.fraction * grad(i, a) * op_b;
         }
         out.matrix(a * B + P, b * B + P) += pp;
@@ -156,7 +166,7 @@ void reference_navier_stokes_element(const ElementGeometry<Dim>& geometry,
           const double vv = wk * N(a) * ((m + drag) * N(b) + conv(b));
           for (int i = 0; i < Dim; ++i) {
             out.matrix(a * B + i, b * B + i) -= vv;
-            out.matrix(a * B + i, b * B + P) -= wk * N(a) * grad(i, b);
+            out.matrix(a * B + i, b * B + P) -= wk * N(a) * pressure_factor * grad(i, b);
           }
         }
         for (int i = 0; i < Dim; ++i) {

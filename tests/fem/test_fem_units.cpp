@@ -346,6 +346,18 @@ TEST(Kernel, StabilizationVanishesForAnExactLinearSolution) {
   // τ terms, and the two differ.
   stabilized.implicit_drag = galerkin.implicit_drag = false;
   EXPECT_GT(max_difference(element_residual(stabilized), element_residual(galerkin)), 1e-3);
+  // The whole pressure gradient (set II) at a constant α_f = 0.6: f = a·∇u + ∇p/α_f makes the
+  // residual with π = 1/α_f zero; with π = 1 (set I's form) it would not be.
+  for (int k = 0; k < 4; ++k) {
+    f.reaction(k) = 0.0;
+    f.fluid_fraction(k) = 0.6;
+    f.body_force.col(k) = grad_u * a + grad_p / 0.6;
+  }
+  stabilized.volume_averaged = galerkin.volume_averaged = true;
+  stabilized.whole_pressure_gradient = galerkin.whole_pressure_gradient = true;
+  EXPECT_LT(max_difference(element_residual(stabilized), element_residual(galerkin)), 1e-10);
+  stabilized.whole_pressure_gradient = galerkin.whole_pressure_gradient = false;
+  EXPECT_GT(max_difference(element_residual(stabilized), element_residual(galerkin)), 1e-3);
 }
 
 namespace {
@@ -406,12 +418,13 @@ TEST(Kernel, MomentFormMatchesTermByTermQuadrature) {
   for (const auto stabilization : {fem::Stabilization::asgs, fem::Stabilization::oss}) {
     for (const bool dynamic : {false, true}) {
       for (const bool averaged : {false, true}) {
-        for (const bool implicit_drag : {false, true}) {
+        for (const bool two_way : {false, true}) {
           fem::KernelSettings k;
           k.stabilization = stabilization;
           k.dynamic_subscales = dynamic;
           k.volume_averaged = averaged;
-          k.implicit_drag = implicit_drag;
+          k.implicit_drag = two_way;
+          k.whole_pressure_gradient = two_way && averaged;
           k.mass_factor = 12.0;
           k.time_step = 0.05;
           compare_with_reference<2>(k, 11);

@@ -248,6 +248,7 @@ Errors solve(const riley::mesh::Mesh& mesh, const VolumeAveragedFlow3D& flow,
   const double share = source ? 0.5 : 1.0;  // of f given as body force
   const auto f_text = flow.body_force_text();
   fem::FluidSettings settings = method(stabilization);
+  settings.whole_pressure_gradient = flow.whole_pressure_gradient;
   settings.steady = steps == 0;
   settings.rheology.viscosity = flow.nu;
   settings.rheology.density = density;
@@ -314,12 +315,15 @@ struct Study {
 
 // The three meshes; steady: the frozen wave (the steady equations with ∂α_f/∂t ≠ 0), else
 // kTransientSteps Bossak steps of the travelling one.
-Study study(fem::Stabilization stabilization, Forcing forcing, bool transient) {
+Study study(fem::Stabilization stabilization, Forcing forcing, bool transient,
+            bool whole_pressure_gradient = false) {
   VolumeAveragedFlow3D flow{kViscosity, kOmega};
   flow.frozen = !transient;
+  flow.whole_pressure_gradient = whole_pressure_gradient;
   Study s;
-  s.name = fmt::format("{} {}{}", name_of(stabilization), transient ? "transient" : "steady",
-                       forcing == Forcing::half_nodal_source ? " (f/2 as nodal source)" : "");
+  s.name = fmt::format("{} {}{}{}", name_of(stabilization), transient ? "transient" : "steady",
+                       forcing == Forcing::half_nodal_source ? " (f/2 as nodal source)" : "",
+                       whole_pressure_gradient ? ", whole pressure gradient (set II)" : "");
   for (int k = 0; k < 3; ++k) {
     s.e[k] = solve(cube(kCells[k]), flow, stabilization, forcing, transient ? kTransientSteps : 0,
                    kTransientStep);
@@ -429,7 +433,8 @@ void check_against_finite_differences(const VolumeAveragedFlow3D& flow) {
     for (int i = 0; i < 3; ++i) {
       // (4.131) with 2∇·(∇ˢu) = Δu + ∇(∇·u): ∂_t u_i + u_j ∂_j u_i + ∂_i p − ν ∂_jj u_i
       // − ν ∂_i ∂_j u_j + (2/3) ν ∂_i ∂_j u_j.
-      double lhs = (flow.frozen ? 0.0 : first(u[i], 3)) + first(p, i);
+      const double pressure_factor = flow.whole_pressure_gradient ? 1.0 / at(alpha) : 1.0;
+      double lhs = (flow.frozen ? 0.0 : first(u[i], 3)) + pressure_factor * first(p, i);
       for (int j = 0; j < 3; ++j) {
         const double grad_div = second(u[j], j, i);
         lhs += u0[j] * first(u[i], j) - nu * second(u[i], j, j) - nu * grad_div +
@@ -448,9 +453,10 @@ void check_against_finite_differences(const VolumeAveragedFlow3D& flow) {
     worst_rate = std::max(worst_rate, std::abs(at(rate) - first(alpha, 3)));
   }
   std::printf(
-      "3D manufactured volume-averaged flow%s (finite differences, step 2.5e-4): worst relative "
-      "momentum residual %.2e, mass residual %.2e, rate %.2e\n",
-      flow.frozen ? ", frozen" : "", worst_momentum, worst_mass, worst_rate);
+      "3D manufactured volume-averaged flow%s%s (finite differences, step 2.5e-4): worst "
+      "relative momentum residual %.2e, mass residual %.2e, rate %.2e\n",
+      flow.frozen ? ", frozen" : "", flow.whole_pressure_gradient ? ", whole ∇p" : "",
+      worst_momentum, worst_mass, worst_rate);
   EXPECT_LT(worst_momentum, 1e-5);
   EXPECT_LT(worst_mass, 1e-5);
   EXPECT_LT(worst_rate, 1e-5);
@@ -462,6 +468,8 @@ TEST(VolumeAveraged3D, ManufacturedSourceMatchesFiniteDifferences) {
   VolumeAveragedFlow3D flow{kViscosity, kOmega};
   check_against_finite_differences(flow);
   flow.frozen = true;
+  check_against_finite_differences(flow);
+  flow.whole_pressure_gradient = true;
   check_against_finite_differences(flow);
 }
 
@@ -479,6 +487,13 @@ TEST(VolumeAveraged3D, OssSteadyOrders) {
 
 TEST(VolumeAveraged3D, AsgsTransientOrders) {
   report_and_check(study(fem::Stabilization::asgs, Forcing::body_force, true));
+}
+
+// Set II's form, (1/α_f) ∇p (FluidSettings::whole_pressure_gradient): the same orders, ASGS
+// steady and OSS transient with the nodal source.
+TEST(VolumeAveraged3D, WholePressureGradientOrders) {
+  report_and_check(study(fem::Stabilization::asgs, Forcing::body_force, false, true));
+  report_and_check(study(fem::Stabilization::oss, Forcing::half_nodal_source, true, true));
 }
 
 // The transient OSS case takes f/2 through the nodal source, updated before every step with

@@ -165,6 +165,9 @@ struct VolumeAveragedFlow3D {
   double mean = 0.8;       // α_f = mean + amplitude sin φ
   double amplitude = 0.2;  // 0: a constant α_f = mean and a solenoidal u = W/mean
   std::array<double, 3> wave{2.0, 3.0, 1.0};  // k
+  // The whole pressure gradient (FluidSettings::whole_pressure_gradient, set II): (1/α_f) ∇p
+  // in (4.131) instead of ∇p, and in f.
+  bool whole_pressure_gradient = false;
   // The steady equations at t = 0 (f without ∂u/∂t), the wave frozen there: α_f(x, 0) with its
   // rate ∂α_f/∂t(x, 0) ≠ 0 as the source of (4.132), u(x, 0), p(x) — a steady problem that
   // keeps the rate term.
@@ -207,7 +210,9 @@ struct VolumeAveragedFlow3D {
     const Jet3 p = pressure_jet();
     std::array<std::string, 3> f;
     for (int i = 0; i < 3; ++i) {
-      std::string text = sum(frozen ? "0" : u[i].t, p.d[i]);
+      const std::string pressure =
+          whole_pressure_gradient ? product(p.d[i], reciprocal(fraction()).v) : p.d[i];
+      std::string text = sum(frozen ? "0" : u[i].t, pressure);
       for (int j = 0; j < 3; ++j) {
         text = sum(text, product(u[j].v, u[i].d[j]));
         text = sum(text, scaled(-nu, u[i].dd[j][j]));

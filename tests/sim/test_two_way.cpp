@@ -180,10 +180,16 @@ std::string hindered_settling_case() {
   return text;
 }
 
-TEST(TwoWay, HinderedSettlingFollowsDiFeliceAndRichardsonZaki) {
-  std::string text = hindered_settling_case();
+// The settling velocity of the suspension in the middle of the box, for one run's settings.
+void check_hindered_settling(const std::vector<std::string>& settings, const char* name) {
   const fs::path out = sim_scratch("hindered_settling");
-  ASSERT_EQ(run_in_process(text, out), 0);
+  // Two probes on the box's axis inside the suspension (it fills z < 15.4 mm), 8 mm apart.
+  std::string text = hindered_settling_case();
+  for (const char* z : {"0.004", "0.012"}) {
+    text += std::string("[[output.probes]]\nname = \"z") + z + "\"\nposition = [0.01, 0.01, " + z +
+            "]\n";
+  }
+  ASSERT_EQ(run_in_process(text, out, settings), 0);
 
   const auto columns = read_columns(out / "particles.csv");
   const auto z = riley::test::numbers(columns.at("z"));
@@ -208,19 +214,39 @@ TEST(TwoWay, HinderedSettlingFollowsDiFeliceAndRichardsonZaki) {
   const double v = sum / count, v_t = 2 * a * a * (rho_p - rho_f) * kG / (9 * rho_f * nu);
   const double di_felice = di_felice_settling(alpha, a, rho_p, rho_f, nu);
   const double richardson_zaki = v_t * std::pow(alpha, 4.8);
-  std::printf("hindered settling α_p = %.3f: v = %.4e m/s, Di Felice %.4e (%+.3f), "
+  std::printf("hindered settling α_p = %.3f, %s: v = %.4e m/s, Di Felice %.4e (%+.3f), "
               "Richardson–Zaki n = 4.8 %.4e (%+.3f)\n",
-              1 - alpha, v, di_felice, v / di_felice - 1, richardson_zaki,
+              1 - alpha, name, v, di_felice, v / di_felice - 1, richardson_zaki,
               v / richardson_zaki - 1);
   // Measured −1.4 % (Di Felice) and +3.7 % (Richardson–Zaki) on this mesh with the
-  // semi-implicit drag exchange (−2.0 % / +3.1 % explicit; gmsh meshes of the same sizes differ:
+  // semi-implicit drag exchange, set I (−2.0 % / +3.1 % explicit; set II −1.7 % / +3.5 %; gmsh
+  // meshes of the same sizes differ:
   // bench/coupling/hindered_settling_study.sh on the example's: −5.2 … +1.4 % and +2.3 … +5.5 %
   // over α_p = 0.05 … 0.32). The criterion is 10 % of Richardson–Zaki; 5 % of the model's own
   // law is the spread of the study. Without the mixture's pressure gradient on the particles
-  // (F_U = m_f Du/Dt alone) v would be α_f^−1 = 17 % faster; without the filter's mirror
+  // (F_U = m_f Du/Dt alone) v would be α_f^−1 = 17 % faster — and so would set II's with F_U
+  // not fed back (the fluid's −∇p would lack the particles' share); without the filter's mirror
   // images the walls' density bump drives a circulation (+60 % with slip walls).
   EXPECT_NEAR(v / di_felice, 1.0, 0.05);
   EXPECT_NEAR(v / richardson_zaki, 1.0, 0.10);
+  // The mixture's balance: inside the suspension the pressure (the fluid's has no hydrostatic
+  // part: g acts on the particles) rises downwards by the suspended weight, −dp/dz =
+  // α_p (ρ_p − ρ_f) g, in both sets (measured +0.46 % set I, +0.33 % set II: the filter's
+  // smoothing and the P1 pressure); in set II without F_U fed back it would be 1/(α_f(1 + α_p))
+  // = 0.87 of it (measured −12.2 % with the feedback removed).
+  const auto probes = read_columns(out / "probes.csv");
+  const auto p = riley::test::numbers(probes.at("p"));
+  const double gradient = (p[p.size() - 2] - p.back()) / 0.008;  // the last row's two probes
+  const double weight = (1 - alpha) * (rho_p - rho_f) * kG;
+  std::printf("  −dp/dz = %.5g Pa/m, suspended weight %.5g Pa/m (ratio − 1 = %+.4f)\n", gradient,
+              weight, gradient / weight - 1);
+  EXPECT_NEAR(gradient / weight, 1.0, 0.05);
+}
+
+TEST(TwoWay, HinderedSettlingFollowsDiFeliceAndRichardsonZaki) {
+  check_hindered_settling({}, "set I");
+  // Set II: the fluid receives F_D + F_U and feels the whole −∇p (coupling.fluid_force).
+  check_hindered_settling({"coupling.fluid_force=\"drag_and_stress\""}, "set II");
 }
 
 // At α_p = 0.268 (a 16³-spacing lattice) Di Felice's drag is 2.3 times a lone particle's, and

@@ -64,6 +64,16 @@ const core::ChoiceKey& drag_exchange_key() {
   return key;
 }
 
+const core::ChoiceKey& fluid_force_key() {
+  static const core::ChoiceKey key{
+      "coupling.fluid_force", core::names_of(fed_back_forces.names), "drag",
+      "what the fluid receives back: \"drag\" (set I, the thesis's Eq. 4.125: the fluid keeps "
+      "−α_f ∇p) or \"drag_and_stress\" (set II: the drag and the particles' undisturbed-flow "
+      "force V_p ∇·σ_f, the fluid feels the whole −∇p; the mixture's momentum balance is then "
+      "exact, whatever the projection)"};
+  return key;
+}
+
 const core::TextKey& bed_inlet_key() {
   static const core::TextKey key{
       "output.bed.inlet", core::computed_default("required in [output.bed]"),
@@ -97,6 +107,8 @@ std::optional<TwoWaySettings> read_two_way(io::CaseFile& c, long substeps) {
   }
   s.drag_exchange =
       drag_exchanges.from_name(c.get(drag_exchange_key()), c.where(drag_exchange_key().key));
+  s.fluid_force =
+      fed_back_forces.from_name(c.get(fluid_force_key()), c.where(fluid_force_key().key));
   s.back_coupling_every = c.get(every_key(), substeps);
   if (substeps % s.back_coupling_every != 0) {
     c.fail(every_key().key,
@@ -144,7 +156,7 @@ const core::KeyGroup& two_way_key_group() {
       "two_way",
       "[coupling]: one-way or two-way coupling of a coupled run (thesis §4.8)",
       {mode_key().spec(), projection_key().spec(), filter_radius_key().spec(), every_key().spec(),
-       floor_key().spec(), drag_exchange_key().spec()}};
+       floor_key().spec(), drag_exchange_key().spec(), fluid_force_key().spec()}};
   return group;
 }
 

@@ -9,6 +9,7 @@
 #include "core/case_keys.hpp"
 #include "core/named_choice.hpp"
 #include "fem/fluid_solver.hpp"
+#include "particles/mre_integrator.hpp"
 #include "io/case_file.hpp"
 
 namespace riley::sim {
@@ -21,10 +22,15 @@ inline constexpr core::NamedChoices<CouplingMode, 2> coupling_modes{"coupling mo
 inline constexpr core::NamedChoices<fem::DragExchange, 2> drag_exchanges{
     "drag exchange", {"explicit", "semi_implicit"}};
 
+// coupling.fluid_force, in the order of particles::FedBackForce: set I and set II.
+inline constexpr core::NamedChoices<particles::FedBackForce, 2> fed_back_forces{
+    "fluid force", {"drag", "drag_and_stress"}};
+
 struct TwoWaySettings {
   coupling::BackwardCouplingSettings backward;
   long back_coupling_every = 1;  // N_back: particle substeps between projections
   fem::DragExchange drag_exchange = fem::DragExchange::semi_implicit;
+  particles::FedBackForce fluid_force = particles::FedBackForce::drag;  // set I
 };
 
 // nullopt for coupling.mode = "one_way". `substeps` is particles.substeps: N_back must divide it

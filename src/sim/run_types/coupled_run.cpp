@@ -93,7 +93,11 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
   const double particle_step = fluid_step / static_cast<double>(substeps);
   const std::optional<TwoWaySettings> two_way = read_two_way(c, substeps);
   // Two-way: the fluid carries α_f (the volume-averaged form, thesis Eqs. 4.131–4.132).
-  if (two_way) fluid_case->settings.volume_averaged = true;
+  if (two_way) {
+    fluid_case->settings.volume_averaged = true;
+    fluid_case->settings.whole_pressure_gradient =
+        two_way->fluid_force == particles::FedBackForce::drag_and_stress;
+  }
 
   // The particles: the forces of a particle case, in the fluid of [fluid].
   particles::MreModel model;
@@ -145,7 +149,7 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
     }
   }
   reject_unused_keys(c, coupled_run_type());
-  if (two_way) tracker.set_record_drag(true);
+  if (two_way) tracker.set_record_drag(true, two_way->fluid_force);
   tracker.prepare();
   if (dem) check_dem_start(*dem, tracker.integrator(), c, particle_step, "particles.substeps");
   coupling::BackwardCoupling* backward = nullptr;
