@@ -200,7 +200,9 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
     if (drag_q != 0.0) drag_vv.noalias() += (w * drag_q) * N * N.transpose();
     stab_vv.noalias() += (w * t1s) * conv.transpose() * op;
     tau_conv += (w * t1s * pressure_factor) * conv;
-    if (settings.whole_pressure_gradient) extra_pressure += (w * (pressure_factor - 1.0)) * N.transpose();
+    if (settings.whole_pressure_gradient) {
+      extra_pressure += (w * (pressure_factor - 1.0)) * N.transpose();
+    }
     tau_alpha_op += (w * t1s * alpha_q) * op;
     tau_alpha += w * t1s * alpha_q * pressure_factor;
     tau2_shape += (w * t2) * N.transpose();
@@ -261,7 +263,8 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
   const Vec fg_sum = fg.rowwise().sum();
   for (int a = 0; a < n; ++a) {
     // Σ_c M_ac (f + g)_c + ∫ σ N^a u* (implicit drag).
-    const Vec galerkin = mass_scale * (fg_sum + fg.col(a)) + fields.drag_reference * drag_vv.col(a);
+    const Vec galerkin =
+        mass_scale * (fg_sum + fg.col(a)) + fields.drag_reference * drag_vv.col(a);
     for (int i = 0; i < Dim; ++i) {
       out.rhs(a * B + i) =
           galerkin(i) + rhs_tau_conv(i, a) + G(i, a) * rhs_tau2 + rhs_dynamic(i, a);
