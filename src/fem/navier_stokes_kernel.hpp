@@ -122,9 +122,13 @@ struct ElementSystem {
 // (Σ_q w τ a_q·∇N^a, Σ_q w τ α_q, ...); the (Dim+1)² blocks are then products of these with
 // the gradients. Mass-type integrals use the exact P1 mass matrix |K|(1 + δ_ab)/((d+1)(d+2)).
 // tests/fem/reference_kernel.hpp integrates every term separately; the tests compare the two.
-template <int Dim>
-void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFields<Dim>& fields,
-                           const KernelSettings& settings, ElementSystem<Dim>& out) {
+//
+// TwoWay = false compiles the kernel without the two-way terms (the implicit drag, the whole
+// pressure gradient): a fluid run without particles pays nothing for them.
+template <int Dim, bool TwoWay>
+void navier_stokes_element_of(const ElementGeometry<Dim>& geometry,
+                              const ElementFields<Dim>& fields, const KernelSettings& settings,
+                              ElementSystem<Dim>& out) {
   constexpr int n = Dim + 1;
   constexpr int B = Dim + 1;
   constexpr int P = Dim;  // pressure component
@@ -173,12 +177,13 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
     const double t1s = dynamic ? tau1_dynamic(t1, settings.time_step) : t1;
     const Nodal conv = a_q.transpose() * G;  // a·∇N^a at the point
     // π, the factor of ∇p in the momentum equation: 1, or 1/α_f with the whole gradient.
-    const double pressure_factor = settings.whole_pressure_gradient ? 1.0 / alpha_q : 1.0;
+    const double pressure_factor =
+        TwoWay && settings.whole_pressure_gradient ? 1.0 / alpha_q : 1.0;
     // The implicit drag's σ in the operator and σ u* among the forces (ASGS residual).
-    const double drag_q = settings.implicit_drag ? sigma_q : 0.0;
+    const double drag_q = TwoWay && settings.implicit_drag ? sigma_q : 0.0;
     const double drag_stab = asgs ? drag_q : 0.0;
-    const Vec force_history = fields.body_force * N + fields.history * N +
-                              drag_stab * (fields.drag_reference * N);
+    Vec force_history = fields.body_force * N + fields.history * N;
+    if (TwoWay && drag_stab != 0.0) force_history += drag_stab * (fields.drag_reference * N);
 
     Vec rho_u;
     double rho_p;
@@ -197,10 +202,10 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
 
     const Nodal op = (m_stab + drag_stab) * N.transpose() + conv;  // coefficient of u^b in r_u
     galerkin_conv.noalias() += w * N * conv;
-    if (drag_q != 0.0) drag_vv.noalias() += (w * drag_q) * N * N.transpose();
+    if (TwoWay && drag_q != 0.0) drag_vv.noalias() += (w * drag_q) * N * N.transpose();
     stab_vv.noalias() += (w * t1s) * conv.transpose() * op;
     tau_conv += (w * t1s * pressure_factor) * conv;
-    if (settings.whole_pressure_gradient) {
+    if (TwoWay && settings.whole_pressure_gradient) {
       extra_pressure += (w * (pressure_factor - 1.0)) * N.transpose();
     }
     tau_alpha_op += (w * t1s * alpha_q) * op;
@@ -233,8 +238,8 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
       const double gab = G.col(a).dot(G.col(b));
       // Same-component velocity coupling: mass, convection, viscosity (∇N^a·∇N^b part),
       // τ₁ streamline term, dynamic-subscale term.
-      const double diagonal = m * mass + galerkin_conv(a, b) + drag_vv(a, b) + nu * V * gab +
-                              stab_vv(a, b) - dyn_vv(a, b);
+      const double diagonal = m * mass + galerkin_conv(a, b) + (TwoWay ? drag_vv(a, b) : 0.0) +
+                              nu * V * gab + stab_vv(a, b) - dyn_vv(a, b);
       for (int i = 0; i < Dim; ++i) {
         double* row = &out.matrix(a * B + i, b * B);
         for (int j = 0; j < Dim; ++j) {
@@ -247,7 +252,7 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
         // Pressure: −∫N^b ∂_iN^a + ∫(π − 1) N^a ∂_iN^b + τ₁ π (a·∇N^a) ∂_iN^b − dynamic
         // κ π N^a ∂_iN^b.
         row[P] = -mean_scale * G(i, a) +
-                 (extra_pressure(a) + tau_conv(a) - kappa_shape(a)) * G(i, b);
+                 ((TwoWay ? extra_pressure(a) : 0.0) + tau_conv(a) - kappa_shape(a)) * G(i, b);
       }
       double* prow = &out.matrix(a * B + P, b * B);
       for (int j = 0; j < Dim; ++j) {
@@ -263,13 +268,24 @@ void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFi
   const Vec fg_sum = fg.rowwise().sum();
   for (int a = 0; a < n; ++a) {
     // Σ_c M_ac (f + g)_c + ∫ σ N^a u* (implicit drag).
-    const Vec galerkin =
-        mass_scale * (fg_sum + fg.col(a)) + fields.drag_reference * drag_vv.col(a);
+    Vec galerkin = mass_scale * (fg_sum + fg.col(a));
+    if (TwoWay && settings.implicit_drag) galerkin += fields.drag_reference * drag_vv.col(a);
     for (int i = 0; i < Dim; ++i) {
       out.rhs(a * B + i) =
           galerkin(i) + rhs_tau_conv(i, a) + G(i, a) * rhs_tau2 + rhs_dynamic(i, a);
     }
     out.rhs(a * B + P) = -mean_scale * dalpha_dt + G.col(a).dot(rhs_tau_alpha);
+  }
+}
+
+// A_e and b_e (navier_stokes_element_of), with the two-way terms only when they are asked for.
+template <int Dim>
+void navier_stokes_element(const ElementGeometry<Dim>& geometry, const ElementFields<Dim>& fields,
+                           const KernelSettings& settings, ElementSystem<Dim>& out) {
+  if (settings.implicit_drag || settings.whole_pressure_gradient) {
+    navier_stokes_element_of<Dim, true>(geometry, fields, settings, out);
+  } else {
+    navier_stokes_element_of<Dim, false>(geometry, fields, settings, out);
   }
 }
 
