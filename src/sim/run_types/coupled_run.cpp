@@ -163,10 +163,14 @@ std::unique_ptr<Simulation> compose(io::CaseFile& c, const RunContext& context) 
     backward = &sim.keep(std::make_unique<coupling::BackwardCoupling>(mesh, two_way->backward));
     // The particle step against a dense drag law where the initial particles are densest: the
     // first projection's smallest α_f (the run's own first projection repeats it, ∂α_f/∂t = 0).
-    const coupling::BackwardCouplingReport& first = backward->update(store, released, fc.start_time);
-    check_time_step_in_suspension(
-        c, model, particle_step, tracker, {"particles.substeps", "raise particles.substeps"},
-        std::max(first.smallest_fraction, two_way->backward.fluid_fraction_floor));
+    // Only a dense law reads α_f: without one there is nothing to check and no projection.
+    if (particles::uses_fluid_fraction(model.forces.drag)) {
+      const coupling::BackwardCouplingReport& first =
+          backward->update(store, released, fc.start_time);
+      check_time_step_in_suspension(
+          c, model, particle_step, tracker, {"particles.substeps", "raise particles.substeps"},
+          std::max(first.smallest_fraction, two_way->backward.fluid_fraction_floor));
+    }
   }
 
   core::info(
